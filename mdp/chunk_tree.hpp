@@ -1,0 +1,260 @@
+// The supported action chunks of a start state, enumerated as a prefix tree:
+// each prefix's forward quantities are computed once and shared by all the
+// chunks that extend it.
+#pragma once
+
+#include "mdp/distributions.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <vector>
+
+namespace olc {
+
+template <class S> struct ChunkLeaf {
+  int start;
+  std::vector<int> actions;  // a_{t:t+h}
+  S probability;             // P_D(a_{t:t+h} | s_t)
+  // joint[k](x) = P_D(s_{t+k} = x, a_{t:t+h} | s_t) for k = 0..h: conditioned
+  // on the whole chunk (def:olc, eq:strongoc) once divided by `probability`.
+  std::vector<StateDistribution<S>> joint;
+  // rollout[k] = T(s_{t+k} | s_t, a_{t:t+k}): the chunk executed blind.
+  std::vector<StateDistribution<S>> rollout;
+};
+
+struct ChunkLimitError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+namespace detail {
+
+// What one component knows at a node of the prefix tree.
+template <class S> struct ComponentFrontier {
+  int component;
+  S lambda;
+  std::vector<StateDistribution<S>> forward;  // Markov: alpha_k(x) = P(s_k = x, a_{0:k})
+  std::vector<int> members;                   // open-loop chunks / segments consistent with the prefix
+};
+
+template <class S> struct ChunkWalker {
+  const Mdp<S>& mdp;
+  const DataDistribution<S>& data;
+  int start, h;
+  // Names a failed blind execution (P°_D, computed first, already checks it).
+  Component<S> blind_chunk{"supported chunk", data.json_path, S(1), {}, false, false, {}};
+
+  // Actions with positive probability after the prefix, in every component.
+  std::vector<int> next_actions(const std::vector<ComponentFrontier<S>>& frontier, int k) const {
+    std::vector<char> seen(static_cast<std::size_t>(mdp.num_actions()), 0);
+    for (const auto& f : frontier) {
+      const auto& c = data.components[static_cast<std::size_t>(f.component)];
+      if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
+        for (const auto& [x, p] : f.forward.back())
+          for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
+            if (q != S(0)) seen[static_cast<std::size_t>(a)] = 1;
+      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+        for (int i : f.members)
+          seen[static_cast<std::size_t>(o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)]
+                                            .actions[static_cast<std::size_t>(k)])] = 1;
+      } else {
+        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+        for (int i : f.members)
+          seen[static_cast<std::size_t>(e.segments[static_cast<std::size_t>(i)].actions[static_cast<std::size_t>(k)])] =
+              1;
+      }
+    }
+    std::vector<int> out;
+    for (int a = 0; a < mdp.num_actions(); ++a)
+      if (seen[static_cast<std::size_t>(a)]) out.push_back(a);
+    return out;
+  }
+
+  // The frontier after taking `action` at step k; components that cannot
+  // produce it drop out.
+  std::vector<ComponentFrontier<S>> extend(const std::vector<ComponentFrontier<S>>& frontier, int k,
+                                           int action) const {
+    std::vector<ComponentFrontier<S>> out;
+    for (const auto& f : frontier) {
+      const auto& c = data.components[static_cast<std::size_t>(f.component)];
+      ComponentFrontier<S> g{f.component, f.lambda, {}, {}};
+      if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
+        StateDistribution<S> next;
+        for (const auto& [x, p] : f.forward.back())
+          for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
+            if (a == action && q != S(0))
+              for (const auto& t : mdp.next(x, a)) add_to(next, t.next, p * q * t.probability);
+        if (next.empty()) continue;
+        g.forward = f.forward;
+        g.forward.push_back(std::move(next));
+      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+        for (int i : f.members)
+          if (o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)]
+                  .actions[static_cast<std::size_t>(k)] == action)
+            g.members.push_back(i);
+        if (g.members.empty()) continue;
+      } else {
+        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+        for (int i : f.members)
+          if (e.segments[static_cast<std::size_t>(i)].actions[static_cast<std::size_t>(k)] == action)
+            g.members.push_back(i);
+        if (g.members.empty()) continue;
+      }
+      out.push_back(std::move(g));
+    }
+    return out;
+  }
+
+  std::vector<ComponentFrontier<S>> root() const {
+    std::vector<ComponentFrontier<S>> frontier;
+    for (const auto& [i, lambda] : mixture_given_start(data, start)) {
+      const auto& c = data.components[static_cast<std::size_t>(i)];
+      ComponentFrontier<S> f{i, lambda, {}, {}};
+      if (std::holds_alternative<MarkovBehaviour<S>>(c.behaviour)) {
+        f.forward.push_back({{start, S(1)}});
+      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+        const auto& chunks = o->chunks_at[static_cast<std::size_t>(start)];
+        for (std::size_t j = 0; j < chunks.size(); ++j)
+          if (chunks[j].probability != S(0)) f.members.push_back(static_cast<int>(j));
+      } else {
+        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+        for (int j : segments_from(e, start))
+          if (e.segments[static_cast<std::size_t>(j)].weight != S(0)) f.members.push_back(j);
+      }
+      frontier.push_back(std::move(f));
+    }
+    return frontier;
+  }
+
+  // The leaf's joint P(s_k = x, chunk) summed over components.
+  void complete_leaf(const std::vector<ComponentFrontier<S>>& frontier, ChunkLeaf<S>& leaf) const {
+    leaf.joint.assign(static_cast<std::size_t>(h) + 1, {});
+    leaf.probability = S(0);
+    for (const auto& f : frontier) {
+      const auto& c = data.components[static_cast<std::size_t>(f.component)];
+      if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
+        // Backward: beta_k(x) = P(a_{k:h} = chunk_{k:h} | s_k = x), on supp(alpha_k).
+        std::map<int, S> beta;
+        for (const auto& [x, p] : f.forward[static_cast<std::size_t>(h)]) {
+          beta[x] = S(1);
+          add_to(leaf.joint[static_cast<std::size_t>(h)], x, f.lambda * p);
+          leaf.probability += f.lambda * p;
+        }
+        for (int k = h - 1; k >= 0; --k) {
+          int a = leaf.actions[static_cast<std::size_t>(k)];
+          std::map<int, S> previous;
+          for (const auto& [x, p] : f.forward[static_cast<std::size_t>(k)]) {
+            S q(0);
+            for (const auto& [b_action, prob] : policy_at(mdp, c, *b, k, x, start))
+              if (b_action == a) q = prob;
+            if (q == S(0)) continue;
+            S sum(0);
+            for (const auto& t : mdp.next(x, a)) {
+              auto it = beta.find(t.next);
+              if (it != beta.end()) sum += t.probability * it->second;
+            }
+            if (sum == S(0)) continue;
+            previous[x] = q * sum;
+            add_to(leaf.joint[static_cast<std::size_t>(k)], x, f.lambda * p * q * sum);
+          }
+          beta = std::move(previous);
+        }
+      } else {
+        S p(0);
+        if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+          for (int i : f.members) p += o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)].probability;
+          for (int k = 0; k <= h; ++k)
+            for (const auto& [x, q] : leaf.rollout[static_cast<std::size_t>(k)])
+              add_to(leaf.joint[static_cast<std::size_t>(k)], x, f.lambda * p * q);
+        } else {
+          const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+          S total = segment_weight_from(e, start);
+          for (int i : f.members) {
+            const auto& seg = e.segments[static_cast<std::size_t>(i)];
+            S w = f.lambda * seg.weight / total;
+            p += seg.weight / total;
+            for (int k = 0; k <= h; ++k) add_to(leaf.joint[static_cast<std::size_t>(k)], seg.states[static_cast<std::size_t>(k)], w);
+          }
+        }
+        leaf.probability += f.lambda * p;
+      }
+    }
+  }
+
+  template <class Visit>
+  void walk(const std::vector<ComponentFrontier<S>>& frontier, ChunkLeaf<S>& leaf, Visit& visit) const {
+    int k = static_cast<int>(leaf.actions.size());
+    if (k == h) {
+      complete_leaf(frontier, leaf);
+      visit(static_cast<const ChunkLeaf<S>&>(leaf));
+      return;
+    }
+    for (int a : next_actions(frontier, k)) {
+      auto child = extend(frontier, k, a);
+      leaf.actions.push_back(a);
+      leaf.rollout.push_back(step_blind(mdp, leaf.rollout.back(), a, blind_chunk, start, k));
+      walk(child, leaf, visit);
+      leaf.rollout.pop_back();
+      leaf.actions.pop_back();
+    }
+  }
+};
+
+}  // namespace detail
+
+// Calls visit(const ChunkLeaf&) for every chunk in supp(P_D(a_{t:t+h} | s_t)).
+template <class S, class Visit>
+void for_each_supported_chunk(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h, Visit&& visit) {
+  detail::ChunkWalker<S> walker{mdp, data, start, h};
+  ChunkLeaf<S> leaf;
+  leaf.start = start;
+  leaf.rollout.push_back({{start, S(1)}});
+  walker.walk(walker.root(), leaf, visit);
+}
+
+// |supp(P_D(a_{t:t+h} | s_t))|, counted on supports alone with the prefix
+// tree's nodes memoised by what they can still produce (the subset
+// construction), so a count far beyond what could be enumerated is cheap.
+// Saturates at the largest uint64.
+template <class S> std::uint64_t count_supported_chunks(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h) {
+  detail::ChunkWalker<S> walker{mdp, data, start, h};
+  using Key = std::vector<int>;
+  std::vector<std::map<Key, std::uint64_t>> memo(static_cast<std::size_t>(h) + 1);
+  const std::uint64_t saturated = std::numeric_limits<std::uint64_t>::max();
+  // Probabilities replaced by 1: only supports matter for the count.
+  auto key_of = [](const std::vector<detail::ComponentFrontier<S>>& frontier) {
+    Key key;
+    for (const auto& f : frontier) {
+      key.push_back(-1 - f.component);
+      if (!f.forward.empty())
+        for (const auto& [x, p] : f.forward.back()) key.push_back(x);
+      for (int i : f.members) key.push_back(i);
+    }
+    return key;
+  };
+  auto supports_only = [](std::vector<detail::ComponentFrontier<S>> frontier) {
+    for (auto& f : frontier)
+      if (!f.forward.empty()) {
+        StateDistribution<S> last;
+        for (const auto& [x, p] : f.forward.back()) last[x] = S(1);
+        f.forward = {std::move(last)};
+      }
+    return frontier;
+  };
+  auto count = [&](auto& self, const std::vector<detail::ComponentFrontier<S>>& frontier, int k) -> std::uint64_t {
+    if (k == h) return 1;
+    Key key = key_of(frontier);
+    auto& level = memo[static_cast<std::size_t>(k)];
+    if (auto it = level.find(key); it != level.end()) return it->second;
+    std::uint64_t total = 0;
+    for (int a : walker.next_actions(frontier, k)) {
+      std::uint64_t sub = self(self, supports_only(walker.extend(frontier, k, a)), k + 1);
+      total = sub > saturated - total ? saturated : total + sub;
+    }
+    level.emplace(std::move(key), total);
+    return total;
+  };
+  return count(count, supports_only(walker.root()), 0);
+}
+
+}  // namespace olc

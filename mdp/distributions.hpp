@@ -1,0 +1,310 @@
+// Exact segment distributions of D: P_D(s_{t+k}, a_{t+k} | s_t) and the
+// open-loop P°_D of the Open-loop Trajectory definition, computed by forward
+// recursions (for Markov behaviour on the pair (data state, open-loop state))
+// without enumerating action chunks.
+#pragma once
+
+#include "mdp/data.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace olc {
+
+template <class S> using StateActionDistribution = std::map<std::pair<int, int>, S>;
+
+// Marginals of a segment given its start: state_action[k] = P(s_{t+k}, a_{t+k})
+// for k < length, state[k] = P(s_{t+k}) for k <= length.
+template <class S> struct SegmentMarginals {
+  std::vector<StateActionDistribution<S>> state_action;
+  std::vector<StateDistribution<S>> state;
+};
+
+template <class S> void add_to(std::map<int, S>& d, int key, const S& p) {
+  auto [it, inserted] = d.try_emplace(key, p);
+  if (!inserted) it->second += p;
+}
+template <class S, class K> void add_to(std::map<K, S>& d, const K& key, const S& p) {
+  auto [it, inserted] = d.try_emplace(key, p);
+  if (!inserted) it->second += p;
+}
+
+// D_TV(p || q) = 1/2 sum |p - q|.
+template <class S, class K> S total_variation(const std::map<K, S>& p, const std::map<K, S>& q) {
+  S sum(0);
+  auto i = p.begin();
+  auto j = q.begin();
+  while (i != p.end() || j != q.end()) {
+    if (j == q.end() || (i != p.end() && i->first < j->first)) {
+      sum += abs_value(i->second);
+      ++i;
+    } else if (i == p.end() || j->first < i->first) {
+      sum += abs_value(j->second);
+      ++j;
+    } else {
+      sum += abs_value(i->second - j->second);
+      ++i;
+      ++j;
+    }
+  }
+  return sum / S(2);
+}
+
+template <class S> S total_mass(const std::map<int, S>& d) {
+  S sum(0);
+  for (const auto& [k, p] : d) sum += p;
+  return sum;
+}
+
+template <class S> StateDistribution<S> scaled(const StateDistribution<S>& d, const S& factor) {
+  StateDistribution<S> out;
+  for (const auto& [k, p] : d) out.emplace(k, p * factor);
+  return out;
+}
+
+// P_D(s_t) = sum_i w_i mu_i(s_t) / sum_i w_i.
+template <class S> StateDistribution<S> start_distribution(const DataDistribution<S>& data) {
+  StateDistribution<S> out;
+  S total(0);
+  for (const auto& c : data.components) total += c.weight;
+  for (const auto& c : data.components)
+    for (const auto& [s, p] : c.start)
+      if (c.weight * p != S(0)) add_to(out, s, c.weight * p / total);
+  return out;
+}
+
+template <class S> std::vector<int> support_states(const DataDistribution<S>& data) {
+  std::vector<int> out;
+  for (const auto& [s, p] : start_distribution(data)) out.push_back(s);
+  return out;
+}
+
+// lambda_i(s) = w_i mu_i(s) / sum_j w_j mu_j(s): the component mixture given s_t.
+template <class S> std::vector<std::pair<int, S>> mixture_given_start(const DataDistribution<S>& data, int start) {
+  std::vector<std::pair<int, S>> out;
+  S total(0);
+  for (std::size_t i = 0; i < data.components.size(); ++i) {
+    const auto& c = data.components[i];
+    auto it = c.start.find(start);
+    if (it == c.start.end() || c.weight * it->second == S(0)) continue;
+    out.push_back({static_cast<int>(i), c.weight * it->second});
+    total += c.weight * it->second;
+  }
+  for (auto& [i, w] : out) w /= total;
+  return out;
+}
+
+namespace detail {
+
+template <class S> std::string policy_path(const Component<S>& c, const MarkovBehaviour<S>& b, int k) {
+  if (b.steps.size() == 1) return c.json_path + ".policy";
+  return c.json_path + ".policy_steps[" + std::to_string(k % static_cast<int>(b.steps.size())) + "]";
+}
+
+template <class S>
+const ActionDistribution<S>& policy_at(const Mdp<S>& mdp, const Component<S>& c, const MarkovBehaviour<S>& b, int k,
+                                       int state, int start) {
+  const auto& row = b.at_step(k).at_state[static_cast<std::size_t>(state)];
+  if (row.empty())
+    throw InputError(policy_path(c, b, k) + "." + mdp.state_names[static_cast<std::size_t>(state)],
+                     "component '" + c.name + "' has no action distribution at state '" +
+                         mdp.state_names[static_cast<std::size_t>(state)] + "', which its data reaches at step " +
+                         std::to_string(k) + " from start state '" +
+                         mdp.state_names[static_cast<std::size_t>(start)] + "'");
+  return row;
+}
+
+template <class S>
+[[noreturn]] void throw_blind_unavailable(const Mdp<S>& mdp, const Component<S>& c, int start, int k, int state,
+                                          int action) {
+  throw InputError(c.json_path, "executing component '" + c.name + "''s actions open-loop from '" +
+                                    mdp.state_names[static_cast<std::size_t>(start)] + "' reaches state '" +
+                                    mdp.state_names[static_cast<std::size_t>(state)] + "' at step " +
+                                    std::to_string(k) + ", where its action '" +
+                                    mdp.action_names[static_cast<std::size_t>(action)] +
+                                    "' is unavailable: the open-loop distribution is undefined");
+}
+
+// One step of T from a state distribution under a fixed action.
+template <class S>
+StateDistribution<S> step_blind(const Mdp<S>& mdp, const StateDistribution<S>& d, int action, const Component<S>& c,
+                                int start, int k) {
+  StateDistribution<S> next;
+  for (const auto& [x, p] : d) {
+    if (!mdp.available(x, action)) throw_blind_unavailable(mdp, c, start, k, x, action);
+    for (const auto& t : mdp.next(x, action)) add_to(next, t.next, p * t.probability);
+  }
+  return next;
+}
+
+template <class S> const std::vector<int>& segments_from(const EmpiricalBehaviour<S>& b, int start) {
+  static const std::vector<int> none;
+  auto it = b.by_start.find(start);
+  return it == b.by_start.end() ? none : it->second;
+}
+
+template <class S> S segment_weight_from(const EmpiricalBehaviour<S>& b, int start) {
+  S total(0);
+  for (int i : segments_from(b, start)) total += b.segments[static_cast<std::size_t>(i)].weight;
+  return total;
+}
+
+}  // namespace detail
+
+// Marginals of one component's segment of `length` steps from `start`. With
+// `first_action`, the joint with the event a_t = first_action (unnormalised).
+template <class S>
+SegmentMarginals<S> component_marginals(const Mdp<S>& mdp, const Component<S>& c, int start, int length,
+                                        std::optional<int> first_action = std::nullopt) {
+  SegmentMarginals<S> m;
+  m.state_action.resize(static_cast<std::size_t>(length));
+  m.state.resize(static_cast<std::size_t>(length) + 1);
+  std::visit(
+      [&](const auto& b) {
+        using B = std::decay_t<decltype(b)>;
+        if constexpr (std::is_same_v<B, MarkovBehaviour<S>>) {
+          m.state[0][start] = S(1);
+          for (int k = 0; k < length; ++k) {
+            auto& sa = m.state_action[static_cast<std::size_t>(k)];
+            auto& next = m.state[static_cast<std::size_t>(k) + 1];
+            for (const auto& [x, p] : m.state[static_cast<std::size_t>(k)]) {
+              for (const auto& [a, q] : detail::policy_at(mdp, c, b, k, x, start)) {
+                if (k == 0 && first_action && a != *first_action) continue;
+                S pq = p * q;
+                if (pq == S(0)) continue;
+                add_to(sa, std::pair{x, a}, pq);
+                for (const auto& t : mdp.next(x, a)) add_to(next, t.next, pq * t.probability);
+              }
+            }
+          }
+        } else if constexpr (std::is_same_v<B, OpenLoopBehaviour<S>>) {
+          for (const auto& chunk : b.chunks_at[static_cast<std::size_t>(start)]) {
+            if (chunk.probability == S(0)) continue;
+            if (first_action && chunk.actions[0] != *first_action) continue;
+            StateDistribution<S> d{{start, chunk.probability}};
+            add_to(m.state[0], start, chunk.probability);
+            for (int k = 0; k < length; ++k) {
+              int a = chunk.actions[static_cast<std::size_t>(k)];
+              for (const auto& [x, p] : d) add_to(m.state_action[static_cast<std::size_t>(k)], std::pair{x, a}, p);
+              d = detail::step_blind(mdp, d, a, c, start, k);
+              for (const auto& [x, p] : d) add_to(m.state[static_cast<std::size_t>(k) + 1], x, p);
+            }
+          }
+        } else {
+          S total = detail::segment_weight_from(b, start);
+          for (int i : detail::segments_from(b, start)) {
+            const auto& seg = b.segments[static_cast<std::size_t>(i)];
+            if (first_action && seg.actions[0] != *first_action) continue;
+            S p = seg.weight / total;
+            if (p == S(0)) continue;
+            for (int k = 0; k < length; ++k)
+              add_to(m.state_action[static_cast<std::size_t>(k)],
+                     std::pair{seg.states[static_cast<std::size_t>(k)], seg.actions[static_cast<std::size_t>(k)]}, p);
+            for (int k = 0; k <= length; ++k)
+              add_to(m.state[static_cast<std::size_t>(k)], seg.states[static_cast<std::size_t>(k)], p);
+          }
+        }
+      },
+      c.behaviour);
+  if (first_action) m.state[0] = {{start, total_mass(m.state[1])}};
+  return m;
+}
+
+// The open-loop marginals P°_i of one component from `start`: draw the chunk
+// a_{t:t+h} from the component's own segment distribution and execute it
+// blind. For Markov behaviour, a recursion on the pair (data state x,
+// open-loop state y): the data path generates the actions, y follows them.
+template <class S>
+SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Component<S>& c, int start, int h) {
+  if (!std::holds_alternative<MarkovBehaviour<S>>(c.behaviour)) {
+    // Actions of a chunk or a segment do not depend on the open-loop states:
+    // roll each one out blind.
+    SegmentMarginals<S> m;
+    m.state_action.resize(static_cast<std::size_t>(h));
+    m.state.resize(static_cast<std::size_t>(h) + 1);
+    auto roll_out = [&](const std::vector<int>& actions, const S& p) {
+      StateDistribution<S> d{{start, p}};
+      add_to(m.state[0], start, p);
+      for (int k = 0; k < h; ++k) {
+        int a = actions[static_cast<std::size_t>(k)];
+        for (const auto& [y, q] : d) add_to(m.state_action[static_cast<std::size_t>(k)], std::pair{y, a}, q);
+        d = detail::step_blind(mdp, d, a, c, start, k);
+        for (const auto& [y, q] : d) add_to(m.state[static_cast<std::size_t>(k) + 1], y, q);
+      }
+    };
+    if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+      for (const auto& chunk : o->chunks_at[static_cast<std::size_t>(start)])
+        if (chunk.probability != S(0)) roll_out(chunk.actions, chunk.probability);
+    } else {
+      const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+      S total = detail::segment_weight_from(e, start);
+      for (int i : detail::segments_from(e, start)) {
+        const auto& seg = e.segments[static_cast<std::size_t>(i)];
+        if (seg.weight != S(0)) roll_out(seg.actions, seg.weight / total);
+      }
+    }
+    return m;
+  }
+  const auto& b = std::get<MarkovBehaviour<S>>(c.behaviour);
+  SegmentMarginals<S> m;
+  m.state_action.resize(static_cast<std::size_t>(h));
+  m.state.resize(static_cast<std::size_t>(h) + 1);
+  std::map<std::pair<int, int>, S> pair{{{start, start}, S(1)}};
+  m.state[0][start] = S(1);
+  for (int k = 0; k < h; ++k) {
+    std::map<std::pair<int, int>, S> next;
+    for (const auto& [xy, p] : pair) {
+      auto [x, y] = xy;
+      for (const auto& [a, q] : detail::policy_at(mdp, c, b, k, x, start)) {
+        S pq = p * q;
+        if (pq == S(0)) continue;
+        if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);
+        add_to(m.state_action[static_cast<std::size_t>(k)], std::pair{y, a}, pq);
+        for (const auto& tx : mdp.next(x, a))
+          for (const auto& ty : mdp.next(y, a))
+            add_to(next, std::pair{tx.next, ty.next}, pq * tx.probability * ty.probability);
+      }
+    }
+    pair = std::move(next);
+    for (const auto& [xy, p] : pair) add_to(m.state[static_cast<std::size_t>(k) + 1], xy.second, p);
+  }
+  return m;
+}
+
+template <class S> void accumulate(SegmentMarginals<S>& into, const SegmentMarginals<S>& m, const S& weight) {
+  if (into.state.empty()) {
+    into.state_action.resize(m.state_action.size());
+    into.state.resize(m.state.size());
+  }
+  for (std::size_t k = 0; k < m.state_action.size(); ++k)
+    for (const auto& [key, p] : m.state_action[k]) add_to(into.state_action[k], key, p * weight);
+  for (std::size_t k = 0; k < m.state.size(); ++k)
+    for (const auto& [key, p] : m.state[k]) add_to(into.state[k], key, p * weight);
+}
+
+// P_D(s_{t+k}, a_{t+k} | s_t = start) for k < length: the mixture given s_t.
+template <class S>
+SegmentMarginals<S> data_marginals(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int length,
+                                   std::optional<int> first_action = std::nullopt) {
+  SegmentMarginals<S> out;
+  for (const auto& [i, lambda] : mixture_given_start(data, start))
+    accumulate(out, component_marginals(mdp, data.components[static_cast<std::size_t>(i)], start, length, first_action),
+               lambda);
+  return out;
+}
+
+// P°_D(s_{t+k}, a_{t+k} | s_t = start) for k < h and P°_D(s_{t+h} | s_t).
+// The chunk law is the mixture given s_t, and blind execution is linear in
+// the chunk law, so P°_D is the same mixture of the components' P°.
+template <class S>
+SegmentMarginals<S> open_loop_marginals(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h) {
+  SegmentMarginals<S> out;
+  for (const auto& [i, lambda] : mixture_given_start(data, start))
+    accumulate(out, component_open_loop_marginals(mdp, data.components[static_cast<std::size_t>(i)], start, h), lambda);
+  return out;
+}
+
+}  // namespace olc

@@ -1,0 +1,94 @@
+// A finite MDP (S, A, T, r, gamma). An action absent from a state's
+// transitions is unavailable there (design.md, as in PRISM and Storm).
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace olc {
+
+// Bad input: `path` locates the problem in the user's JSON (e.g.
+// "data.components[1].policy.X2"), `what()` says what is wrong.
+struct InputError : std::runtime_error {
+  std::string path;
+  InputError(std::string where, const std::string& message)
+      : std::runtime_error(message), path(std::move(where)) {}
+};
+
+template <class S> using StateDistribution = std::map<int, S>;
+
+template <class S> struct Transition {
+  int next;
+  S probability;
+};
+
+template <class S> struct Mdp {
+  std::vector<std::string> state_names, action_names;
+  // T and r indexed by state * num_actions() + action; empty row = unavailable.
+  std::vector<std::vector<Transition<S>>> transitions;
+  std::vector<S> rewards;
+  S gamma;
+
+  int num_states() const { return static_cast<int>(state_names.size()); }
+  int num_actions() const { return static_cast<int>(action_names.size()); }
+  std::size_t index(int state, int action) const {
+    return static_cast<std::size_t>(state) * action_names.size() + static_cast<std::size_t>(action);
+  }
+  bool available(int state, int action) const { return !transitions[index(state, action)].empty(); }
+  const std::vector<Transition<S>>& next(int state, int action) const {
+    return transitions[index(state, action)];
+  }
+  const S& reward(int state, int action) const { return rewards[index(state, action)]; }
+  S transition_probability(int state, int action, int next_state) const {
+    for (const auto& t : next(state, action))
+      if (t.next == next_state) return t.probability;
+    return S(0);
+  }
+};
+
+// Builds an MDP whose names are "0", "1", ...: constructions and random
+// instances fill transitions and rewards with set_transition / set_reward.
+template <class S> Mdp<S> make_mdp(std::vector<std::string> states, std::vector<std::string> actions, S gamma) {
+  Mdp<S> mdp;
+  mdp.state_names = std::move(states);
+  mdp.action_names = std::move(actions);
+  mdp.transitions.assign(mdp.state_names.size() * mdp.action_names.size(), {});
+  mdp.rewards.assign(mdp.state_names.size() * mdp.action_names.size(), S(0));
+  mdp.gamma = gamma;
+  return mdp;
+}
+
+// Adds p to T(next_state | state, action); a zero p adds nothing (the row
+// stays empty, i.e. unavailable, until some positive probability is set).
+template <class S> void set_transition(Mdp<S>& mdp, int state, int action, int next_state, const S& p) {
+  if (p == S(0)) return;
+  auto& row = mdp.transitions[mdp.index(state, action)];
+  for (auto& t : row)
+    if (t.next == next_state) {
+      t.probability += p;
+      return;
+    }
+  row.push_back({next_state, p});
+}
+
+template <class S> void set_reward(Mdp<S>& mdp, int state, int action, const S& r) {
+  mdp.rewards[mdp.index(state, action)] = r;
+}
+
+template <class To, class From, class Convert> Mdp<To> convert_mdp(const Mdp<From>& in, Convert convert) {
+  Mdp<To> out;
+  out.state_names = in.state_names;
+  out.action_names = in.action_names;
+  out.gamma = convert(in.gamma);
+  out.rewards.reserve(in.rewards.size());
+  for (const auto& r : in.rewards) out.rewards.push_back(convert(r));
+  out.transitions.resize(in.transitions.size());
+  for (std::size_t i = 0; i < in.transitions.size(); ++i)
+    for (const auto& t : in.transitions[i]) out.transitions[i].push_back({t.next, convert(t.probability)});
+  return out;
+}
+
+}  // namespace olc

@@ -1,0 +1,31 @@
+// Checks that need the data distribution itself, not only the text.
+#pragma once
+
+#include "mdp/distributions.hpp"
+
+#include <string>
+
+namespace olc {
+
+// The theory needs every s_{t+h} the data reaches to be a start state again
+// (so that V-hat(s_{t+h}) is defined): throws naming the states that are not.
+// Computing P_D(s_{t+h} | s_t) also surfaces a policy silent at a reached state.
+template <class S> void check_support_closed(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
+  auto starts = start_distribution(data);
+  std::map<int, int> outside;  // reached state -> a start state that reaches it
+  for (const auto& [s, p] : starts) {
+    auto m = data_marginals(mdp, data, s, h);
+    for (const auto& [x, q] : m.state[static_cast<std::size_t>(h)])
+      if (q != S(0) && !starts.count(x)) outside.emplace(x, s);
+  }
+  if (outside.empty()) return;
+  std::string list;
+  for (const auto& [x, s] : outside)
+    list += (list.empty() ? "'" : ", '") + mdp.state_names[static_cast<std::size_t>(x)] + "' (reached from '" +
+            mdp.state_names[static_cast<std::size_t>(s)] + "')";
+  throw InputError(data.json_path, "the data support is not closed: s_{t+h} = " + list +
+                                       " is never a start state s_t of the data; the theory needs P_D(s_{t+h}) "
+                                       "inside supp(P_D(s_t)). Add data starting there");
+}
+
+}  // namespace olc

@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# olc_test(NAME SOURCE LABELS...): one GoogleTest executable, its tests
+# discovered by ctest and labelled (ctest -L LABEL runs one result alone).
+function(olc_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE olc_kernel GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE OLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             OLC_CHECK_BINARY="$<TARGET_FILE:olc_check>")
+  add_dependencies(${name} olc_check)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARGN}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+olc_test(test_scalar mdp/test_scalar.cpp mdp)
+olc_test(test_json_io mdp/test_json_io.cpp mdp)
+olc_test(test_distributions mdp/test_distributions.cpp mdp)
+olc_test(test_olc properties/test_olc.cpp properties def:olc)
+olc_test(test_olc_check cli/test_olc_check.cpp cli)
+
+# Further suites register themselves in tests/<folder>/*.cmake (one file per
+# result or area, so that parallel work never edits the same list).
+file(GLOB olc_suite_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cmake)
+foreach(list ${olc_suite_lists})
+  include(${list})
+endforeach()

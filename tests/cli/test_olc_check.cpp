@@ -1,0 +1,178 @@
+// olc_check end to end: exit codes, messages, and the JSON report.
+#include "support/instances.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+struct Run {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Run run_olc_check(const std::string& args) {
+  auto dir = std::filesystem::temp_directory_path() / ("olc_check_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string command = std::string(OLC_CHECK_BINARY) + " " + args + " > " + (dir / "out").string() + " 2> " +
+                        (dir / "err").string();
+  int status = std::system(command.c_str());
+  return {WEXITSTATUS(status), slurp(dir / "out"), slurp(dir / "err")};
+}
+
+Run run_on_text(const std::string& text, const std::string& options = "") {
+  auto file = std::filesystem::temp_directory_path() / ("olc_check_input_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(file) << text;
+  return run_olc_check(options + " " + file.string());
+}
+
+// A bad input: exit 2, nothing on stdout, the path and the problem on stderr.
+void expect_rejected(const std::string& text, const std::string& path, const std::string& problem) {
+  auto run = run_on_text(text);
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_EQ(run.out, "") << "printed something despite the error";
+  EXPECT_NE(run.err.find(path + ": "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find(problem), std::string::npos) << run.err;
+}
+
+std::string fork_with_policy(const std::string& policy) {
+  return olc::test::fork_mdp(R"({"components": [{"weight": 1, "start": {"A": 1}, "policy": )" + policy + "}]}");
+}
+
+std::string one_state(const std::string& gamma, const std::string& h, const std::string& reward) {
+  return R"({"gamma": )" + gamma + R"(, "h": )" + h + R"(, "states": ["s"], "actions": ["a"],
+      "transitions": {"s": {"a": {"s": 1}}}, "rewards": {"s": {"a": )" + reward + R"(}},
+      "data": {"components": [{"weight": 1, "start": {"s": 1}, "policy": {"s": {"a": 1}}}]}})";
+}
+
+}  // namespace
+
+TEST(OlcCheckJson, ForkReportsExactEps) {
+  auto run = run_on_text(olc::test::fork_mdp(olc::test::fork_components), "--json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto report = nlohmann::json::parse(run.out);
+  EXPECT_EQ(report["weak_eps"], "1/2");
+  EXPECT_EQ(report["strong_eps"], "1/2");
+  EXPECT_EQ(report["per_state"]["A"]["weak_eps"], "1/2");
+  EXPECT_EQ(report["per_state"]["A"]["strong_eps"], "1/2");
+}
+
+TEST(OlcCheckJson, DoubleModePrintsNumbers) {
+  auto run = run_on_text(olc::test::fork_mdp(olc::test::fork_components), "--json --scalar double");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto report = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(report["weak_eps"].is_number());
+  EXPECT_DOUBLE_EQ(report["weak_eps"].get<double>(), 0.5);
+}
+
+TEST(OlcCheckText, ReadableReportNamesTheWitness) {
+  auto run = run_on_text(olc::test::fork_mdp(olc::test::fork_components));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("weak   eps_h = 1/2 (0.5)   attained at s_t = A, h' = 1"), std::string::npos) << run.out;
+}
+
+TEST(OlcCheckHelp, DocumentsEveryOption) {
+  auto run = run_olc_check("--help");
+  EXPECT_EQ(run.exit_code, 0);
+  for (const char* option : {"--scalar", "--digits", "--max-chunks", "--no-strong", "--json"})
+    EXPECT_NE(run.out.find(option), std::string::npos) << option;
+}
+
+TEST(OlcCheckErrors, BadCommandLine) {
+  EXPECT_EQ(run_olc_check("--scalar quad x.json").exit_code, 2);
+  EXPECT_EQ(run_olc_check("").exit_code, 2);
+  auto missing = run_olc_check("/nonexistent/file.json");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
+}
+
+TEST(OlcCheckErrors, MalformedJson) { expect_rejected("{\"gamma\": 0.5,,}", "$", "malformed JSON at line 1"); }
+
+TEST(OlcCheckErrors, UnknownStateName) {
+  expect_rejected(fork_with_policy(R"({"Q": {"u": 1}})"), "data.components[0].policy.Q", "unknown state 'Q'");
+}
+
+TEST(OlcCheckErrors, UnknownActionName) {
+  expect_rejected(fork_with_policy(R"({"A": {"w": 1}})"), "data.components[0].policy.A.w", "unknown action 'w'");
+}
+
+TEST(OlcCheckErrors, NegativeProbability) {
+  expect_rejected(fork_with_policy(R"({"A": {"u": -1, "v": 2}})"), "data.components[0].policy.A.u", "is negative");
+}
+
+TEST(OlcCheckErrors, ProbabilitiesNotSummingToOne) {
+  expect_rejected(fork_with_policy(R"({"A": {"u": "1/2", "v": "1/3"}, "B": {"u": 1}, "C": {"u": 1}})"),
+                  "data.components[0].policy.A", "sum to 5/6");
+}
+
+TEST(OlcCheckErrors, DoubleModeToleranceIsStated) {
+  std::string text = fork_with_policy(R"({"A": {"u": 0.5, "v": 0.49}, "B": {"u": 1}, "C": {"u": 1}})");
+  auto run = run_on_text(text, "--scalar double");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("tolerance 1e-09"), std::string::npos) << run.err;
+}
+
+TEST(OlcCheckErrors, RewardNotFinite) { expect_rejected(one_state("0.5", "1", "\"nan\""), "rewards.s.a", "not a finite number"); }
+
+TEST(OlcCheckErrors, GammaOutsideRange) { expect_rejected(one_state("1", "1", "0"), "gamma", "gamma must be in [0, 1)"); }
+
+TEST(OlcCheckErrors, ChunkLengthBelowOne) { expect_rejected(one_state("0.5", "0", "0"), "h", "at least 1"); }
+
+TEST(OlcCheckErrors, PolicySilentAtAReachedState) {
+  expect_rejected(fork_with_policy(R"({"A": {"u": 1}, "B": {"u": 1}})"), "data.components[0].policy.C",
+                  "no action distribution at state 'C'");
+}
+
+TEST(OlcCheckErrors, PolicyUsingAnUnavailableAction) {
+  std::string text = R"({"gamma": 0.5, "h": 1, "states": ["s", "t"], "actions": ["a", "b"],
+    "transitions": {"s": {"a": {"t": 1}}, "t": {"a": {"s": 1}, "b": {"t": 1}}},
+    "data": {"components": [{"weight": 1, "start": {"s": 1}, "policy": {"s": {"b": 1}}}]}})";
+  expect_rejected(text, "data.components[0].policy.s.b", "unavailable at state 's'");
+}
+
+TEST(OlcCheckErrors, SegmentStepImpossibleUnderT) {
+  expect_rejected(olc::test::fork_mdp(R"({"segments": [{"states": ["A", "A", "A"], "actions": ["u", "u"]}]})"),
+                  "data.segments[0].actions[0]", "probability 0 under T");
+}
+
+TEST(OlcCheckErrors, EpisodeShorterThanH) {
+  expect_rejected(olc::test::fork_mdp(R"({"episodes": [{"states": ["A", "B"], "actions": ["u"]}]})"),
+                  "data.episodes[0].actions", "at least 2 are needed");
+}
+
+TEST(OlcCheckErrors, SupportNotClosed) {
+  // Segments from A end in A; the one from B ends in C, never a start state.
+  expect_rejected(olc::test::fork_mdp(R"({"segments": [{"states": ["A", "B", "A"], "actions": ["u", "u"]},
+                                                      {"states": ["B", "A", "C"], "actions": ["u", "u"]}]})"),
+                  "data", "'C' (reached from 'B')");
+}
+
+TEST(OlcCheckErrors, OpenLoopExecutionHitsAnUnavailableAction) {
+  // The data plays b only at t, but executed blind from s it may play b at u.
+  std::string text = R"({"gamma": 0.5, "h": 2, "states": ["s", "t", "u"], "actions": ["a", "b"],
+    "transitions": {"s": {"a": {"t": 0.5, "u": 0.5}}, "t": {"a": {"s": 1}, "b": {"s": 1}}, "u": {"a": {"s": 1}}},
+    "data": {"components": [{"weight": 1, "start": {"s": 1},
+             "policy": {"s": {"a": 1}, "t": {"b": 1}, "u": {"a": 1}}}]}})";
+  expect_rejected(text, "data.components[0]", "action 'b' is unavailable");
+}
+
+TEST(OlcCheckErrors, ChunkLimitNamesTheOption) {
+  auto run = run_on_text(olc::test::fork_mdp(olc::test::fork_components), "--max-chunks 2");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_NE(run.err.find("--max-chunks 4"), std::string::npos) << run.err;
+}
