@@ -525,3 +525,104 @@ Instance<Rational> read_instance_file(const std::string& path, const ReadOptions
 }
 
 }  // namespace olc
+
+namespace olc {
+namespace {
+
+nlohmann::ordered_json data_json(const Mdp<Rational>& mdp, const DataDistribution<Rational>& data) {
+  using ojson = nlohmann::ordered_json;
+  auto state = [&](int s) { return mdp.state_names[static_cast<std::size_t>(s)]; };
+  auto action = [&](int a) { return mdp.action_names[static_cast<std::size_t>(a)]; };
+  auto actions = [&](const std::vector<int>& seq) {
+    ojson out = ojson::array();
+    for (int a : seq) out.push_back(action(a));
+    return out;
+  };
+  if (data.components.size() == 1 && std::holds_alternative<EmpiricalBehaviour<Rational>>(data.components[0].behaviour)) {
+    ojson segments = ojson::array();
+    for (const auto& seg : std::get<EmpiricalBehaviour<Rational>>(data.components[0].behaviour).segments) {
+      ojson states = ojson::array();
+      for (int s : seg.states) states.push_back(state(s));
+      segments.push_back({{"states", states}, {"actions", actions(seg.actions)}, {"weight", to_text(seg.weight)}});
+    }
+    return {{"segments", segments}};
+  }
+  ojson components = ojson::array();
+  for (const auto& c : data.components) {
+    ojson out;
+    out["name"] = c.name;
+    out["weight"] = to_text(c.weight);
+    ojson start = ojson::object();
+    for (const auto& [s, p] : c.start) start[state(s)] = to_text(p);
+    out["start"] = start;
+    if (c.optimal) out["optimal"] = true;
+    auto policy_json = [&](const StepPolicy<Rational>& policy) {
+      ojson p = ojson::object();
+      for (std::size_t s = 0; s < policy.at_state.size(); ++s) {
+        if (policy.at_state[s].empty()) continue;
+        ojson row = ojson::object();
+        for (const auto& [a, q] : policy.at_state[s]) row[action(a)] = to_text(q);
+        p[state(static_cast<int>(s))] = row;
+      }
+      return p;
+    };
+    if (const auto* m = std::get_if<MarkovBehaviour<Rational>>(&c.behaviour)) {
+      if (m->steps.size() == 1) {
+        out["policy"] = policy_json(m->steps[0]);
+      } else {
+        ojson steps = ojson::array();
+        for (const auto& step : m->steps) steps.push_back(policy_json(step));
+        out["policy_steps"] = steps;
+      }
+    } else if (const auto* o = std::get_if<OpenLoopBehaviour<Rational>>(&c.behaviour)) {
+      out["open_loop"] = true;
+      ojson chunks = ojson::object();
+      for (std::size_t s = 0; s < o->chunks_at.size(); ++s) {
+        if (o->chunks_at[s].empty()) continue;
+        ojson list = ojson::array();
+        for (const auto& chunk : o->chunks_at[s])
+          list.push_back({{"actions", actions(chunk.actions)}, {"p", to_text(chunk.probability)}});
+        chunks[state(static_cast<int>(s))] = list;
+      }
+      out["chunks"] = chunks;
+    } else {
+      throw std::invalid_argument("explicit segments mixed with other components cannot be written in olc-mdp/1");
+    }
+    components.push_back(out);
+  }
+  return {{"components", components}};
+}
+
+}  // namespace
+
+std::string write_instance_json(const Instance<Rational>& instance) {
+  using ojson = nlohmann::ordered_json;
+  const auto& mdp = instance.mdp;
+  ojson out;
+  out["format"] = "olc-mdp/1";
+  out["gamma"] = to_text(mdp.gamma);
+  out["h"] = instance.h;
+  out["n"] = instance.n;
+  out["states"] = mdp.state_names;
+  out["actions"] = mdp.action_names;
+  ojson transitions = ojson::object(), rewards = ojson::object();
+  for (int s = 0; s < mdp.num_states(); ++s) {
+    ojson row = ojson::object(), reward_row = ojson::object();
+    for (int a = 0; a < mdp.num_actions(); ++a) {
+      if (!mdp.available(s, a)) continue;
+      ojson next = ojson::object();
+      for (const auto& t : mdp.next(s, a)) next[mdp.state_names[static_cast<std::size_t>(t.next)]] = to_text(t.probability);
+      row[mdp.action_names[static_cast<std::size_t>(a)]] = next;
+      if (mdp.reward(s, a) != 0) reward_row[mdp.action_names[static_cast<std::size_t>(a)]] = to_text(mdp.reward(s, a));
+    }
+    transitions[mdp.state_names[static_cast<std::size_t>(s)]] = row;
+    if (!reward_row.empty()) rewards[mdp.state_names[static_cast<std::size_t>(s)]] = reward_row;
+  }
+  out["transitions"] = transitions;
+  out["rewards"] = rewards;
+  out["data"] = data_json(mdp, instance.data);
+  if (instance.data_star) out["data_star"] = data_json(mdp, *instance.data_star);
+  return out.dump(2) + "\n";
+}
+
+}  // namespace olc

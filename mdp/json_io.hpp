@@ -22,3 +22,13 @@ Instance<Rational> read_instance_file(const std::string& path, const ReadOptions
 Instance<Rational> read_instance_string(const std::string& text, const ReadOptions& options = {});
 
 }  // namespace olc
+
+namespace olc {
+
+// The instance in the olc-mdp/1 format, exact numbers as "p/q" strings (so
+// constructions can be bundled under examples/ and read back unchanged).
+// Throws std::invalid_argument for data the format cannot hold (explicit
+// segments mixed with other components).
+std::string write_instance_json(const Instance<Rational>& instance);
+
+}  // namespace olc

@@ -157,3 +157,14 @@ TEST(ReadInstanceErrors, DuplicateKeysAndUnknownFields) {
   EXPECT_NE(std::string(read_error(R"({"gamma": 0.5, "gamma": 0.6})").what()).find("duplicate key"), std::string::npos);
   EXPECT_EQ(read_error(test::fork_mdp(test::fork_components).replace(1, 0, R"("gama": 1, )")).path, "gama");
 }
+
+TEST(WriteInstance, RoundTripsEveryRepresentation) {
+  for (const char* data : {test::fork_components, test::fork_segments}) {
+    auto instance = read_instance_string(test::fork_mdp(data));
+    auto again = read_instance_string(write_instance_json(instance));
+    EXPECT_EQ(write_instance_json(again), write_instance_json(instance));
+    EXPECT_EQ(again.mdp.transition_probability(0, 1, 2), Rational(1, 2));
+    EXPECT_EQ(data_marginals(again.mdp, again.data, 0, 2).state_action[1],
+              data_marginals(instance.mdp, instance.data, 0, 2).state_action[1]);
+  }
+}
