@@ -1,0 +1,317 @@
+// The values of the theory (design.md "The objects, precisely"): the
+// behaviour chunk value Vhat_ac and its policy's true value V_ac
+// (thm:bcvbias), the chunked Bellman optimality fixed point Qhat+_ac / pi+_ac
+// (eq:acp), the optimal open-loop chunk value V*_ac (corollary:vb), and the
+// uncorrected n-step fixed point Qhat+_n / pi+_n (eq:nsp).
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "mdp/chunk_tree.hpp"
+#include "properties/olc.hpp"
+#include "solvers/executed_value.hpp"
+
+namespace olc {
+
+namespace detail {
+
+// sum_k gamma^k sum_{x,a} P(s_k = x, a_k = a) r(x, a), from segment marginals.
+template <class S>
+S expected_return(const Mdp<S>& mdp, const SegmentMarginals<S>& m, int length) {
+  S total(0), discount(1);
+  for (int k = 0; k < length; ++k) {
+    for (const auto& [xa, p] : m.state_action[static_cast<std::size_t>(k)])
+      total += discount * p * mdp.reward(xa.first, xa.second);
+    discount *= mdp.gamma;
+  }
+  return total;
+}
+
+template <class S>
+std::vector<std::pair<int, S>> as_list(const StateDistribution<S>& d, const S& scale = S(1)) {
+  std::vector<std::pair<int, S>> out;
+  for (const auto& [x, p] : d) out.push_back({x, p * scale});
+  return out;
+}
+
+template <class S>
+void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& data, const std::map<int, S>& starts, int from,
+                    const StateDistribution<S>& reached, int length, const char* what) {
+  for (const auto& [x, p] : reached)
+    if (p != S(0) && !starts.count(x))
+      throw InputError(data.json_path, std::string(what) + ": the data reaches s_{t+" + std::to_string(length) +
+                                           "} = '" + mdp.state_names[static_cast<std::size_t>(x)] + "' from '" +
+                                           mdp.state_names[static_cast<std::size_t>(from)] +
+                                           "', which is never a start state of the data");
+}
+
+template <class S>
+std::map<int, S> restrict_to(const std::vector<S>& value, const std::map<int, S>& keys) {
+  std::map<int, S> out;
+  for (const auto& [s, p] : keys) out.emplace(s, value[static_cast<std::size_t>(s)]);
+  return out;
+}
+
+}  // namespace detail
+
+// thm:bcvbias: Vhat_ac(s) = E_{P_D(.|s)}[R_{t:t+h} + gamma^h Vhat_ac(s_{t+h})] on supp(P_D(s_t)).
+template <class S>
+std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
+  auto starts = start_distribution(data);
+  SemiMdp<S> model;
+  model.options.resize(static_cast<std::size_t>(mdp.num_states()));
+  const S gh = power(mdp.gamma, h);
+  for (const auto& [s, p] : starts) {
+    auto m = data_marginals(mdp, data, s, h);
+    detail::require_inside(mdp, data, starts, s, m.state[static_cast<std::size_t>(h)], h, "Vhat_ac");
+    model.options[static_cast<std::size_t>(s)].push_back(
+        {detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])});
+  }
+  return detail::restrict_to(solve_semi_mdp(model, true).value, starts);
+}
+
+// thm:bcvbias: V_ac, the true value of s_t -> P_D(a_{t:t+h} | s_t) executed
+// open-loop in chunks: one chunk step is P°_D.
+template <class S>
+ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
+  std::vector<std::vector<Option<S>>> covered(static_cast<std::size_t>(mdp.num_states()));
+  const S gh = power(mdp.gamma, h);
+  for (int s : support_states(data)) {
+    auto m = open_loop_marginals(mdp, data, s, h);
+    covered[static_cast<std::size_t>(s)].push_back(
+        {detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])});
+  }
+  return executed_value(mdp, covered);
+}
+
+template <class S>
+struct ChunkEntry {
+  std::vector<int> actions;
+  S probability;      // P_D(chunk | s_t)
+  S q;                // Qhat+_ac(s_t, chunk)
+  Option<S> nominal;  // E_D[R | s_t, chunk], gamma^h, P_D(s_{t+h} | s_t, chunk)
+};
+
+template <class S>
+struct ChunkedFixedPoint {
+  std::map<int, std::vector<ChunkEntry<S>>> chunks;   // per start state, every supported chunk
+  std::map<int, std::map<std::vector<int>, S>> Q;     // Qhat+_ac
+  std::map<int, std::vector<std::vector<int>>> best;  // pi+_ac: every tied argmax chunk
+  std::map<int, S> V;                                 // Vhat+_ac
+  S error_bound{0};
+};
+
+// eq:acp: Qhat+_ac(s, c) = E_{P_D(.|s, c)}[R_{t:t+h} + gamma^h max_{c'} Qhat+_ac(s_{t+h}, c')]
+// over c in supp(P_D(a_{t:t+h} | s_t)).
+template <class S>
+ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
+                                         std::uint64_t max_chunks = 1000000) {
+  check_chunk_limit(mdp, data, h, max_chunks);
+  auto starts = start_distribution(data);
+  ChunkedFixedPoint<S> out;
+  SemiMdp<S> model;
+  model.options.resize(static_cast<std::size_t>(mdp.num_states()));
+  const S gh = power(mdp.gamma, h);
+  for (const auto& [s, p] : starts) {
+    for_each_supported_chunk(mdp, data, s, h, [&](const ChunkLeaf<S>& leaf) {
+      const S inverse = S(1) / leaf.probability;
+      S reward(0), discount(1);
+      for (int k = 0; k < h; ++k) {
+        for (const auto& [x, q] : leaf.joint[static_cast<std::size_t>(k)])
+          reward += discount * q * inverse * mdp.reward(x, leaf.actions[static_cast<std::size_t>(k)]);
+        discount *= mdp.gamma;
+      }
+      detail::require_inside(mdp, data, starts, s, leaf.joint[static_cast<std::size_t>(h)], h, "Qhat+_ac");
+      Option<S> nominal{reward, gh, detail::as_list(leaf.joint[static_cast<std::size_t>(h)], inverse)};
+      model.options[static_cast<std::size_t>(s)].push_back(nominal);
+      out.chunks[s].push_back({leaf.actions, leaf.probability, S(0), std::move(nominal)});
+    });
+  }
+  auto solution = solve_semi_mdp(model, true);
+  out.error_bound = solution.error_bound;
+  const S tie = S(2) * solution.error_bound + improvement_tolerance<S>();
+  for (auto& [s, entries] : out.chunks) {
+    S best = solution.value[static_cast<std::size_t>(s)];
+    out.V[s] = best;
+    for (auto& e : entries) {
+      e.q = option_value(e.nominal, solution.value);
+      out.Q[s][e.actions] = e.q;
+      if (abs_value(e.q - best) <= tie) out.best[s].push_back(e.actions);
+    }
+  }
+  return out;
+}
+
+// pi-bullet (thm:suboptdqc): the first action of every tied pi+_ac chunk.
+inline std::map<int, std::vector<int>> first_actions(const std::map<int, std::vector<std::vector<int>>>& chunks) {
+  std::map<int, std::vector<int>> out;
+  for (const auto& [s, list] : chunks) {
+    auto& firsts = out[s];
+    for (const auto& c : list)
+      if (std::find(firsts.begin(), firsts.end(), c.front()) == firsts.end()) firsts.push_back(c.front());
+  }
+  return out;
+}
+
+template <class S>
+struct OptimalChunkValues {
+  std::vector<S> V;                    // V*_ac(s)
+  std::vector<std::vector<int>> best;  // an optimal chunk per state
+  std::uint64_t nodes = 0;             // prefix-tree nodes visited (pruning effect)
+};
+
+// corollary:vb: V*_ac, the best stationary policy over all A^h chunks executed
+// open-loop. Policy iteration; the improvement step searches the chunk prefix
+// tree with branch and bound: a prefix's value plus gamma^k times the
+// (h-k)-step closed-loop optimum with terminal V bounds every completion.
+template <class S>
+OptimalChunkValues<S> optimal_chunk_value(const Mdp<S>& mdp, int h, std::uint64_t max_nodes = 50000000) {
+  const int n = mdp.num_states();
+  OptimalChunkValues<S> out;
+  std::vector<S> value(static_cast<std::size_t>(n), S(0));
+  std::vector<std::vector<int>> choice(static_cast<std::size_t>(n));
+  std::vector<Option<S>> chosen(static_cast<std::size_t>(n));
+  const S tolerance = improvement_tolerance<S>();
+
+  auto closed_loop_bounds = [&](const std::vector<S>& terminal) {
+    std::vector<std::vector<S>> U{terminal};  // U[j]: j steps to go
+    for (int j = 1; j <= h; ++j) {
+      std::vector<S> next(static_cast<std::size_t>(n));
+      for (int s = 0; s < n; ++s) {
+        bool first = true;
+        for (int a = 0; a < mdp.num_actions(); ++a) {
+          if (!mdp.available(s, a)) continue;
+          S q = mdp.reward(s, a);
+          for (const auto& t : mdp.next(s, a))
+            q += mdp.gamma * t.probability * U.back()[static_cast<std::size_t>(t.next)];
+          if (first || q > next[static_cast<std::size_t>(s)]) next[static_cast<std::size_t>(s)] = q, first = false;
+        }
+      }
+      U.push_back(std::move(next));
+    }
+    return U;
+  };
+
+  // Best chunk at s strictly above `incumbent` (nullopt if none).
+  auto search = [&](int s, const std::vector<std::vector<S>>& U, S incumbent, bool any) {
+    std::optional<std::vector<int>> found;
+    std::vector<int> prefix;
+    auto dfs = [&](auto& self, const std::map<int, S>& d, const S& reward, const S& discount) -> void {
+      if (++out.nodes > max_nodes)
+        throw ChunkLimitError("V*_ac: the chunk search visited more than " + std::to_string(max_nodes) +
+                              " prefixes; raise the limit (--max-chunks) or lower h");
+      int k = static_cast<int>(prefix.size());
+      if (k == h) {
+        S v = reward;
+        for (const auto& [x, p] : d) v += discount * p * value[static_cast<std::size_t>(x)];
+        if ((any && !found) || v > incumbent + tolerance) incumbent = v, found = prefix;
+        return;
+      }
+      S bound = reward;
+      for (const auto& [x, p] : d)
+        bound += discount * p * U[static_cast<std::size_t>(h - k)][static_cast<std::size_t>(x)];
+      if (!(any && !found) && bound <= incumbent + tolerance) return;
+      for (int a = 0; a < mdp.num_actions(); ++a) {
+        std::map<int, S> next;
+        S r = reward;
+        bool executable = true;
+        for (const auto& [x, p] : d) {
+          if (!mdp.available(x, a)) {
+            executable = false;
+            break;
+          }
+          r += discount * p * mdp.reward(x, a);
+          for (const auto& t : mdp.next(x, a)) next[t.next] += p * t.probability;
+        }
+        if (!executable) continue;
+        prefix.push_back(a);
+        self(self, next, r, discount * mdp.gamma);
+        prefix.pop_back();
+      }
+    };
+    dfs(dfs, {{s, S(1)}}, S(0), S(1));
+    return found;
+  };
+
+  {
+    auto U = closed_loop_bounds(value);
+    for (int s = 0; s < n; ++s) {
+      auto c = search(s, U, S(0), true);
+      if (!c)
+        throw InputError("transitions", "no action chunk of length " + std::to_string(h) +
+                                            " can be executed blind from '" +
+                                            mdp.state_names[static_cast<std::size_t>(s)] + "': V*_ac is undefined");
+      choice[static_cast<std::size_t>(s)] = *c;
+      chosen[static_cast<std::size_t>(s)] = *blind_rollout(mdp, s, *c);
+    }
+  }
+  for (;;) {
+    SemiMdp<S> model;
+    model.options.resize(static_cast<std::size_t>(n));
+    for (int s = 0; s < n; ++s) model.options[static_cast<std::size_t>(s)] = {chosen[static_cast<std::size_t>(s)]};
+    value = evaluate_choice(model, std::vector<int>(static_cast<std::size_t>(n), 0));
+    auto U = closed_loop_bounds(value);
+    bool changed = false;
+    for (int s = 0; s < n; ++s) {
+      S current = option_value(chosen[static_cast<std::size_t>(s)], value);
+      if (auto c = search(s, U, current, false)) {
+        choice[static_cast<std::size_t>(s)] = *c;
+        chosen[static_cast<std::size_t>(s)] = *blind_rollout(mdp, s, *c);
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  out.V = value;
+  out.best = choice;
+  return out;
+}
+
+template <class S>
+struct NStepFixedPoint {
+  std::map<std::pair<int, int>, S> Q;    // Qhat+_n on supp(P_D(s_t, a_t))
+  std::map<int, std::vector<int>> best;  // pi+_n: every tied argmax action
+  std::map<int, S> V;                    // Vhat+_n
+  S error_bound{0};
+};
+
+// eq:nsp: Qhat+_n(s, a) = E_{P_D(.|s, a)}[R_{t:t+n} + gamma^n max_a' Qhat+_n(s_{t+n}, a')].
+template <class S>
+NStepFixedPoint<S> nstep_fixed_point(const Mdp<S>& mdp, const DataDistribution<S>& data, int n) {
+  auto starts = start_distribution(data);
+  SemiMdp<S> model;
+  model.options.resize(static_cast<std::size_t>(mdp.num_states()));
+  std::map<int, std::vector<int>> option_action;
+  const S gn = power(mdp.gamma, n);
+  for (const auto& [s, p] : starts) {
+    auto m = data_marginals(mdp, data, s, n);
+    for (const auto& [xa, q] : m.state_action[0]) {
+      if (q == S(0)) continue;
+      int a = xa.second;
+      auto joint = data_marginals(mdp, data, s, n, a);
+      const S inverse = S(1) / q;
+      detail::require_inside(mdp, data, starts, s, joint.state[static_cast<std::size_t>(n)], n, "Qhat+_n");
+      model.options[static_cast<std::size_t>(s)].push_back(
+          {detail::expected_return(mdp, joint, n) * inverse, gn,
+           detail::as_list(joint.state[static_cast<std::size_t>(n)], inverse)});
+      option_action[s].push_back(a);
+    }
+  }
+  auto solution = solve_semi_mdp(model, true);
+  NStepFixedPoint<S> out;
+  out.error_bound = solution.error_bound;
+  const S tie = S(2) * solution.error_bound + improvement_tolerance<S>();
+  for (const auto& [s, actions] : option_action) {
+    S best = solution.value[static_cast<std::size_t>(s)];
+    out.V[s] = best;
+    for (std::size_t i = 0; i < actions.size(); ++i) {
+      S q = option_value(model.options[static_cast<std::size_t>(s)][i], solution.value);
+      out.Q[{s, actions[i]}] = q;
+      if (abs_value(q - best) <= tie) out.best[s].push_back(actions[i]);
+    }
+  }
+  return out;
+}
+
+}  // namespace olc

@@ -1,0 +1,60 @@
+// V*, Q*: the optimal closed-loop values (over available actions only).
+#pragma once
+
+#include <vector>
+
+#include "mdp/mdp.hpp"
+#include "solvers/semi_mdp.hpp"
+
+namespace olc {
+
+template <class S>
+struct OptimalValues {
+  std::vector<S> V;                      // V*(s)
+  std::vector<S> Q;                      // Q*(s, a) at mdp.index(s, a); unavailable actions hold 0
+  std::vector<std::vector<int>> greedy;  // per state, every action attaining V*(s)
+  S error_bound{0};                      // certified sup-norm error (double only)
+};
+
+// The semi-MDP whose options are the primitive actions, tagged by action.
+template <class S>
+SemiMdp<S> primitive_model(const Mdp<S>& mdp, std::vector<std::vector<int>>* tags = nullptr) {
+  SemiMdp<S> model;
+  model.options.resize(static_cast<std::size_t>(mdp.num_states()));
+  if (tags) tags->assign(static_cast<std::size_t>(mdp.num_states()), {});
+  for (int s = 0; s < mdp.num_states(); ++s)
+    for (int a = 0; a < mdp.num_actions(); ++a) {
+      if (!mdp.available(s, a)) continue;
+      Option<S> o{mdp.reward(s, a), mdp.gamma, {}};
+      for (const auto& t : mdp.next(s, a)) o.next.push_back({t.next, t.probability});
+      model.options[static_cast<std::size_t>(s)].push_back(std::move(o));
+      if (tags) (*tags)[static_cast<std::size_t>(s)].push_back(a);
+    }
+  return model;
+}
+
+template <class S>
+OptimalValues<S> optimal_values(const Mdp<S>& mdp) {
+  auto model = primitive_model(mdp);
+  auto solution = solve_semi_mdp(model, true);
+  OptimalValues<S> out;
+  out.V = solution.value;
+  out.error_bound = solution.error_bound;
+  out.Q.assign(static_cast<std::size_t>(mdp.num_states() * mdp.num_actions()), S(0));
+  out.greedy.resize(static_cast<std::size_t>(mdp.num_states()));
+  // Ties: exact equality in exact mode; in double within the certified error
+  // of both sides plus the comparison tolerance.
+  const S tie = S(2) * out.error_bound * (S(1) + mdp.gamma) + improvement_tolerance<S>();
+  for (int s = 0; s < mdp.num_states(); ++s)
+    for (int a = 0; a < mdp.num_actions(); ++a) {
+      if (!mdp.available(s, a)) continue;
+      S q = mdp.reward(s, a);
+      for (const auto& t : mdp.next(s, a)) q += mdp.gamma * t.probability * out.V[static_cast<std::size_t>(t.next)];
+      out.Q[mdp.index(s, a)] = q;
+      if (abs_value(q - out.V[static_cast<std::size_t>(s)]) <= tie)
+        out.greedy[static_cast<std::size_t>(s)].push_back(a);
+    }
+  return out;
+}
+
+}  // namespace olc

@@ -1,0 +1,1 @@
+olc_test(test_values solvers/test_values.cpp solvers)
