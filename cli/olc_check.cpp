@@ -1,11 +1,12 @@
-// olc_check: the analysis of one MDP and its data (issue: the first olc_check).
+// olc_check: the full analysis of one MDP and its data: open-loop
+// consistency, every value of the theory, and the theorem panel.
 #include "mdp/json_io.hpp"
-#include "mdp/validate.hpp"
-#include "properties/olc.hpp"
+#include "properties/analysis.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -14,13 +15,15 @@ namespace {
 using namespace olc;
 using json = nlohmann::ordered_json;
 
+constexpr int exit_bad_input = 2, exit_violated = 3;
+
 struct Options {
   std::string file;
   std::string scalar = "exact";
   int digits = 50;
   std::uint64_t max_chunks = 1000000;
   bool json_output = false;
-  bool strong = true;
+  bool chunks = true;
 };
 
 // Exact values as "p/q" strings, MPFR as digit strings, doubles as numbers.
@@ -28,83 +31,150 @@ json value(const Rational& x) { return to_text(x); }
 json value(const Mpfr& x) { return to_text(x); }
 json value(double x) { return x; }
 
+template <class S> json interval(const ExecutedValue<S>& e, int s) {
+  if (e.exact_at(s)) return value(e.lo[static_cast<std::size_t>(s)]);
+  return json{{"lo", value(e.lo[static_cast<std::size_t>(s)])}, {"hi", value(e.hi[static_cast<std::size_t>(s)])}};
+}
+
 template <class S> std::string show(const S& x) {
   if constexpr (is_exact<S>()) {
     std::string exact = to_text(x);
-    return exact.find('/') == std::string::npos ? exact : exact + " (" + to_text(to_double(x)) + ")";
+    if (exact.find('/') == std::string::npos) return exact;
+    std::ostringstream approx;
+    approx << std::setprecision(6) << to_double(x);
+    return exact + " (" + approx.str() + ")";
   } else {
     return to_text(x);
   }
 }
 
-std::string chunk_text(const Mdp<Rational>& names, const std::vector<int>& chunk) {
-  std::string out = "(";
-  for (std::size_t i = 0; i < chunk.size(); ++i)
-    out += (i ? ", " : "") + names.action_names[static_cast<std::size_t>(chunk[i])];
-  return out + ")";
+template <class S> std::string show_interval(const ExecutedValue<S>& e, int s) {
+  if (e.exact_at(s)) return show(e.lo[static_cast<std::size_t>(s)]);
+  return "[" + show(e.lo[static_cast<std::size_t>(s)]) + ", " + show(e.hi[static_cast<std::size_t>(s)]) + "]";
 }
 
-template <class S> int analyse(const Instance<Rational>& exact_instance, const Options& options) {
-  Instance<S> instance = convert_instance<S>(exact_instance);
-  const auto& mdp = instance.mdp;
-  const int h = instance.h;
+template <class S> std::string show_range(const ValueRange<S>& r) {
+  return r.lo == r.hi ? show(r.lo) : "[" + show(r.lo) + ", " + show(r.hi) + "]";
+}
+
+template <class S> int report(const Instance<S>& instance, const Options& options) {
+  AnalysisOptions analysis_options;
+  analysis_options.chunks = options.chunks;
+  analysis_options.max_chunks = options.max_chunks;
   // Everything is computed before anything is printed: a bad input found
   // late still prints nothing but the error.
-  check_support_closed(mdp, instance.data, h);
-  OlcOptions olc_options{options.strong, options.max_chunks};
-  std::uint64_t chunks = options.strong ? check_chunk_limit(mdp, instance.data, h, options.max_chunks) : 0;
-  auto olc = open_loop_consistency(mdp, instance.data, h, olc_options);
-  auto support = support_states(instance.data);
-  std::size_t transitions = 0;
-  for (const auto& row : mdp.transitions) transitions += row.size();
+  auto a = analyse_instance(instance, analysis_options);
+  const auto& mdp = instance.mdp;
   auto name = [&](int s) { return mdp.state_names[static_cast<std::size_t>(s)]; };
-  auto chunk_names = [&](const std::vector<int>& c) {
+  auto chunk_json = [&](const std::vector<int>& c) {
     json out = json::array();
-    for (int a : c) out.push_back(mdp.action_names[static_cast<std::size_t>(a)]);
+    for (int x : c) out.push_back(mdp.action_names[static_cast<std::size_t>(x)]);
     return out;
   };
+  auto chunk_text = [&](const std::vector<int>& c) {
+    std::string out = "(";
+    for (std::size_t i = 0; i < c.size(); ++i) out += (i ? ", " : "") + mdp.action_names[static_cast<std::size_t>(c[i])];
+    return out + ")";
+  };
+  auto names = [&](const std::vector<int>& states) {
+    std::string out;
+    for (int s : states) out += (out.empty() ? "" : ", ") + name(s);
+    return out;
+  };
+  bool violated = false;
+  for (const auto& row : a.theorems) violated = violated || !row.holds;
+  std::size_t transitions = 0;
+  for (const auto& row : mdp.transitions) transitions += row.size();
 
   if (options.json_output) {
     json out;
     out["format"] = "olc-report/1";
     out["scalar"] = options.scalar;
     out["gamma"] = value(mdp.gamma);
-    out["h"] = h;
+    out["h"] = instance.h;
     out["n"] = instance.n;
     out["num_states"] = mdp.num_states();
     out["num_actions"] = mdp.num_actions();
     out["num_transitions"] = transitions;
     json sup = json::array();
-    for (int s : support) sup.push_back(name(s));
+    for (int s : a.support) sup.push_back(name(s));
     out["support"] = sup;
-    if (options.strong) out["supported_chunks"] = chunks;
-    out["weak_eps"] = value(olc.weak_eps);
-    out["weak_witness"] = {{"state", name(olc.weak_state)}, {"h_prime", olc.per_state.at(olc.weak_state).weak_step}};
-    if (options.strong) {
-      const auto& w = olc.per_state.at(olc.strong_state);
-      out["strong_eps"] = value(olc.strong_eps);
-      out["strong_witness"] = {{"state", name(olc.strong_state)}, {"h_prime", w.strong_step}};
-      if (!w.strong_chunk.empty()) out["strong_witness"]["chunk"] = chunk_names(w.strong_chunk);
+    out["reward_scale"] = {{"rescaled", a.scale.rescaled}, {"offset", value(a.scale.offset)}, {"range", value(a.scale.range)}};
+    if (options.chunks) out["supported_chunks"] = a.supported_chunks;
+    out["weak_eps"] = value(a.olc.weak_eps);
+    out["weak_witness"] = {{"state", name(a.olc.weak_state)}, {"h_prime", a.olc.per_state.at(a.olc.weak_state).weak_step}};
+    if (options.chunks) {
+      const auto& w = a.olc.per_state.at(a.olc.strong_state);
+      out["strong_eps"] = value(a.olc.strong_eps);
+      out["strong_witness"] = {{"state", name(a.olc.strong_state)}, {"h_prime", w.strong_step}};
+      if (!w.strong_chunk.empty()) out["strong_witness"]["chunk"] = chunk_json(w.strong_chunk);
     } else {
       out["strong_eps"] = nullptr;
     }
+    out["data_star"] = {{"source", a.data_star.source},
+                        {"optimal", !a.data_star_not_optimal},
+                        {"weak_eps", value(a.olc_star.weak_eps)}};
+    if (options.chunks) out["data_star"]["strong_eps"] = value(a.olc_star.strong_eps);
+    if (a.data_star_not_optimal) out["data_star"]["not_optimal"] = *a.data_star_not_optimal;
     json per_state = json::object();
-    for (const auto& [s, at] : olc.per_state) {
+    for (int s = 0; s < mdp.num_states(); ++s) {
       json entry;
-      entry["weak_eps"] = value(at.weak_eps);
-      entry["weak_h_prime"] = at.weak_step;
-      if (options.strong) {
-        entry["strong_eps"] = value(at.strong_eps);
-        entry["strong_h_prime"] = at.strong_step;
-        if (!at.strong_chunk.empty()) entry["strong_chunk"] = chunk_names(at.strong_chunk);
-      } else {
-        entry["strong_eps"] = nullptr;
+      if (auto it = a.olc.per_state.find(s); it != a.olc.per_state.end()) {
+        entry["weak_eps"] = value(it->second.weak_eps);
+        entry["weak_h_prime"] = it->second.weak_step;
+        if (options.chunks) {
+          entry["strong_eps"] = value(it->second.strong_eps);
+          entry["strong_h_prime"] = it->second.strong_step;
+          if (!it->second.strong_chunk.empty()) entry["strong_chunk"] = chunk_json(it->second.strong_chunk);
+        }
       }
+      entry["V_star"] = value(a.optimal.V[static_cast<std::size_t>(s)]);
+      if (auto it = a.vhat_ac.find(s); it != a.vhat_ac.end()) entry["Vhat_ac"] = value(it->second);
+      entry["V_ac"] = interval(a.v_ac, s);
+      if (options.chunks) {
+        if (auto it = a.fixed_point.V.find(s); it != a.fixed_point.V.end()) {
+          entry["Vhat_plus_ac"] = value(it->second);
+          json ties = json::array();
+          for (const auto& c : a.fixed_point.best.at(s)) ties.push_back(chunk_json(c));
+          entry["pi_plus_ac"] = ties;
+        }
+        entry["V_plus_ac"] = interval(a.v_plus_ac, s);
+        entry["V_bullet"] = interval(a.v_bullet, s);
+        entry["V_star_ac"] = value(a.v_star_ac.V[static_cast<std::size_t>(s)]);
+      }
+      if (auto it = a.nstep.V.find(s); it != a.nstep.V.end()) entry["Vhat_plus_n"] = value(it->second);
+      entry["V_plus_n"] = interval(a.v_plus_n, s);
       per_state[name(s)] = entry;
     }
     out["per_state"] = per_state;
+    json uncovered = json::object();
+    auto list = [&](const std::vector<int>& states) {
+      json l = json::array();
+      for (int s : states) l.push_back(name(s));
+      return l;
+    };
+    uncovered["V_ac"] = list(a.v_ac.uncovered);
+    uncovered["V_plus_n"] = list(a.v_plus_n.uncovered);
+    if (options.chunks) uncovered["V_plus_ac"] = list(a.v_plus_ac.uncovered), uncovered["V_bullet"] = list(a.v_bullet.uncovered);
+    out["uncovered_states"] = uncovered;
+    json theorems = json::object();
+    for (const auto& row : a.theorems) {
+      json t;
+      t["statement"] = row.statement;
+      t["evaluated"] = row.evaluated;
+      t["hypotheses_hold"] = row.hypotheses_hold;
+      t["hypotheses"] = row.hypotheses;
+      t["bound"] = value(row.bound);
+      t["actual"] = row.actual.lo == row.actual.hi ? value(row.actual.lo)
+                                                   : json{{"lo", value(row.actual.lo)}, {"hi", value(row.actual.hi)}};
+      t["holds"] = row.holds;
+      if (row.witness >= 0) t["witness_state"] = name(row.witness);
+      if (!row.note.empty()) t["note"] = row.note;
+      theorems[row.label] = t;
+    }
+    out["theorems"] = theorems;
     std::cout << out.dump(2) << "\n";
-    return 0;
+    return violated ? exit_violated : 0;
   }
 
   std::ostringstream text;
@@ -113,77 +183,132 @@ template <class S> int analyse(const Instance<Rational>& exact_instance, const O
        << (options.scalar == "mpfr" ? " (" + std::to_string(options.digits) + " digits)" : std::string()) << "\n";
   text << "  MDP: " << mdp.num_states() << " states, " << mdp.num_actions() << " actions, " << transitions
        << " transitions, gamma = " << show(mdp.gamma) << "\n";
-  text << "  chunk length h = " << h << ", n-step length n = " << instance.n << "\n";
-  text << "  data: " << instance.data.components.size() << " component(s); supp(P_D(s_t)) = {";
-  for (std::size_t i = 0; i < support.size(); ++i) text << (i ? ", " : "") << name(support[i]);
-  text << "}\n";
-  if (options.strong) text << "  supported (s_t, chunk) pairs: " << chunks << "\n";
+  text << "  chunk length h = " << instance.h << ", n-step length n = " << instance.n << "\n";
+  text << "  data: " << instance.data.components.size() << " component(s); supp(P_D(s_t)) = {" << names(a.support) << "}\n";
+  if (options.chunks) text << "  supported (s_t, chunk) pairs: " << a.supported_chunks << "\n";
+  if (a.scale.rescaled)
+    text << "  rewards lie outside [0, 1]: each bound is applied to r' = (r - " << show(a.scale.offset) << ") / "
+         << show(a.scale.range) << " and scaled back by " << show(a.scale.range) << "\n";
   text << "\nOpen-loop consistency (def:olc)\n";
-  text << "  weak   eps_h = " << show(olc.weak_eps) << "   attained at s_t = " << name(olc.weak_state)
-       << ", h' = " << olc.per_state.at(olc.weak_state).weak_step << "\n";
-  if (options.strong) {
-    const auto& w = olc.per_state.at(olc.strong_state);
-    text << "  strong eps_h = " << show(olc.strong_eps) << "   attained at s_t = " << name(olc.strong_state)
+  text << "  weak   eps_h = " << show(a.olc.weak_eps) << "   attained at s_t = " << name(a.olc.weak_state)
+       << ", h' = " << a.olc.per_state.at(a.olc.weak_state).weak_step << "\n";
+  if (options.chunks) {
+    const auto& w = a.olc.per_state.at(a.olc.strong_state);
+    text << "  strong eps_h = " << show(a.olc.strong_eps) << "   attained at s_t = " << name(a.olc.strong_state)
          << ", h' = " << w.strong_step;
-    if (!w.strong_chunk.empty()) text << ", chunk " << chunk_text(exact_instance.mdp, w.strong_chunk);
+    if (!w.strong_chunk.empty()) text << ", chunk " << chunk_text(w.strong_chunk);
     text << "\n";
   } else {
-    text << "  strong eps_h: not computed (--no-strong)\n";
+    text << "  strong eps_h: not computed (--no-chunks)\n";
   }
-  text << "\n  per start state:\n";
-  for (const auto& [s, at] : olc.per_state) {
-    text << "    " << name(s) << ": weak " << show(at.weak_eps);
-    if (options.strong) text << ", strong " << show(at.strong_eps);
+  text << "  D* (" << a.data_star.source << "): "
+       << (a.data_star_not_optimal ? "NOT collected by an optimal policy: " + *a.data_star_not_optimal
+                                   : std::string("collected by an optimal policy"))
+       << "; weak eps_h = " << show(a.olc_star.weak_eps);
+  if (options.chunks) text << ", strong eps_h = " << show(a.olc_star.strong_eps);
+  // Every state when there are few; else the support (--json has them all).
+  std::vector<int> shown;
+  for (int s = 0; s < mdp.num_states(); ++s)
+    if (mdp.num_states() <= 40 || a.olc.per_state.count(s)) shown.push_back(s);
+  text << "\n\nValues per state";
+  if (static_cast<int>(shown.size()) < mdp.num_states())
+    text << " (the " << shown.size() << " start states of the data; --json lists all " << mdp.num_states() << ")";
+  text << "\n";
+  for (int s : shown) {
+    text << "  " << name(s) << ":\n    V* = " << show(a.optimal.V[static_cast<std::size_t>(s)]);
+    if (auto it = a.vhat_ac.find(s); it != a.vhat_ac.end()) text << "   Vhat_ac = " << show(it->second);
+    text << "   V_ac = " << show_interval(a.v_ac, s) << "\n";
+    if (options.chunks) {
+      if (auto it = a.fixed_point.V.find(s); it != a.fixed_point.V.end()) {
+        text << "    Vhat+_ac = " << show(it->second) << "   pi+_ac = ";
+        const auto& ties = a.fixed_point.best.at(s);
+        for (std::size_t i = 0; i < ties.size(); ++i) text << (i ? " | " : "") << chunk_text(ties[i]);
+        if (ties.size() > 1) text << " (tie)";
+        text << "\n";
+      }
+      text << "    V+_ac = " << show_interval(a.v_plus_ac, s) << "   V-bullet = " << show_interval(a.v_bullet, s)
+           << "   V*_ac = " << show(a.v_star_ac.V[static_cast<std::size_t>(s)]) << "\n";
+    }
+    text << "    ";
+    if (auto it = a.nstep.V.find(s); it != a.nstep.V.end()) text << "Vhat+_n = " << show(it->second) << "   ";
+    text << "V+_n = " << show_interval(a.v_plus_n, s) << "\n";
+  }
+  auto uncovered_line = [&](const char* what, const ExecutedValue<S>& e) {
+    if (!e.uncovered.empty())
+      text << "  " << what << " reaches states the data never covers: " << names(e.uncovered)
+           << " (the action there is free: values above are intervals over those choices)\n";
+  };
+  uncovered_line("V_ac", a.v_ac);
+  if (options.chunks) uncovered_line("V+_ac", a.v_plus_ac), uncovered_line("V-bullet", a.v_bullet);
+  uncovered_line("V+_n", a.v_plus_n);
+  text << "\nTheorem panel (bound beside what this instance shows; in reward units)\n";
+  for (const auto& row : a.theorems) {
+    text << "  " << row.label << ": " << row.statement << "\n";
+    text << "    hypotheses " << (row.hypotheses_hold ? "hold" : "do NOT hold") << ": " << row.hypotheses << "\n";
+    if (!row.evaluated) {
+      text << "    not evaluated: " << row.note << "\n";
+      continue;
+    }
+    text << "    " << (row.lower_bound ? "lower bound " : "bound ") << show(row.bound) << "   actual "
+         << show_range(row.actual);
+    if (row.witness >= 0) text << " at " << name(row.witness);
+    if (!row.holds) text << "   VIOLATED: a counterexample to the paper";
+    else if (row.hypotheses_hold) text << "   holds";
     text << "\n";
+    if (!row.note.empty()) text << "    note: " << row.note << "\n";
   }
   std::cout << text.str();
-  return 0;
+  return violated ? exit_violated : 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"olc_check: exact open-loop consistency analysis of a tabular MDP and its offline data "
-               "(the theory of \"Decoupled Q-Chunking\").\nExit codes: 0 success, 2 bad input or a limit exceeded."};
+  CLI::App app{
+      "olc_check: exact analysis of a tabular MDP and its offline data against the theory of action-chunking "
+      "Q-learning (\"Decoupled Q-Chunking\"): open-loop consistency, every value the theory speaks of, and each "
+      "theorem's bound beside what the instance shows.\n"
+      "Exit codes: 0 success; 2 bad input or a limit exceeded (nothing else printed); 3 a theorem's computed "
+      "hypotheses hold and its bound is VIOLATED (a counterexample to the paper)."};
   Options options;
   app.add_option("file", options.file, "instance in the olc-mdp/1 JSON format (docs/input-format.md)")->required();
   app.add_option("--scalar", options.scalar,
-                 "arithmetic: exact (rationals on GMP; decimals in the input are read exactly), mpfr "
-                 "(MPFR floats of --digits decimal digits) or double")
+                 "arithmetic: exact (rationals on GMP; decimals in the input are read exactly), mpfr (MPFR floats "
+                 "of --digits decimal digits) or double (values to a certified error bound, inputs' sums checked "
+                 "to 1e-9)")
       ->check(CLI::IsMember({"exact", "mpfr", "double"}))
       ->capture_default_str();
   app.add_option("--digits", options.digits, "decimal digits of precision for --scalar mpfr (at least 50)")
       ->check(CLI::Range(50, 100000))
       ->capture_default_str();
   app.add_option("--max-chunks", options.max_chunks,
-                 "most supported (s_t, chunk) pairs to enumerate (strong OLC); past it olc_check stops and says "
-                 "how many it would need")
+                 "most supported (s_t, chunk) pairs to enumerate (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac); "
+                 "past it olc_check stops and says how many it would need")
       ->capture_default_str();
-  app.add_flag("--no-strong", [&](std::int64_t) { options.strong = false; },
-               "skip everything that enumerates chunks (strong OLC)");
-  app.add_flag("--json", options.json_output, "print one JSON object instead of the readable report");
+  app.add_flag("--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
+               "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
+  app.add_flag("--json", options.json_output, "print one JSON object (olc-report/1) instead of the readable report");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return code == 0 ? 0 : exit_bad_input;
   }
   try {
     ReadOptions read_options;
     if (options.scalar != "exact") read_options.sum_tolerance = Rational(1, 1000000000);
-    auto instance = read_instance_file(options.file, read_options);
-    if (options.scalar == "exact") return analyse<Rational>(instance, options);
+    auto exact = read_instance_file(options.file, read_options);
+    if (options.scalar == "exact") return report(exact, options);
     if (options.scalar == "mpfr") {
-      // digits -> bits, as mpfr_float::default_precision takes decimal digits.
       Mpfr::default_precision(static_cast<unsigned>(options.digits));
-      return analyse<Mpfr>(instance, options);
+      return report(convert_instance<Mpfr>(exact), options);
     }
-    return analyse<double>(instance, options);
+    return report(convert_instance<double>(exact), options);
   } catch (const InputError& e) {
     std::cerr << "olc_check: " << options.file << ": " << e.path << ": " << e.what() << "\n";
-    return 2;
+    return exit_bad_input;
   } catch (const ChunkLimitError& e) {
     std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";
-    return 2;
+    return exit_bad_input;
   }
 }

@@ -88,7 +88,7 @@ TEST(OlcCheckText, ReadableReportNamesTheWitness) {
 TEST(OlcCheckHelp, DocumentsEveryOption) {
   auto run = run_olc_check("--help");
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* option : {"--scalar", "--digits", "--max-chunks", "--no-strong", "--json"})
+  for (const char* option : {"--scalar", "--digits", "--max-chunks", "--no-chunks", "--json"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 

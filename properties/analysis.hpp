@@ -1,0 +1,240 @@
+// The full analysis of one instance: every value the theory speaks of, the
+// hypotheses of each result computed on the instance, and the theorem panel
+// (bound beside actual). olc_check prints it; tests and sweeps use it too.
+#pragma once
+
+#include "mdp/validate.hpp"
+#include "properties/bounds.hpp"
+#include "properties/data_star.hpp"
+#include "properties/olc.hpp"
+#include "solvers/chunk_values.hpp"
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace olc {
+
+// The paper assumes r in [0, 1]. Other rewards are mapped by
+// r' = (r - offset) / range; every value difference then scales by `range`,
+// so each bound is evaluated on the rescaled constants and multiplied back.
+template <class S> struct RewardScale {
+  S offset{0}, range{1};
+  bool rescaled = false;
+};
+
+template <class S> RewardScale<S> reward_scale(const Mdp<S>& mdp) {
+  bool first = true;
+  S lo(0), hi(0);
+  for (int s = 0; s < mdp.num_states(); ++s)
+    for (int a = 0; a < mdp.num_actions(); ++a) {
+      if (!mdp.available(s, a)) continue;
+      const S& r = mdp.reward(s, a);
+      if (first || r < lo) lo = r;
+      if (first || r > hi) hi = r;
+      first = false;
+    }
+  if (lo >= S(0) && hi <= S(1)) return {};
+  return {lo, hi - lo, true};
+}
+
+template <class S> struct ValueRange {
+  S lo, hi;
+};
+
+template <class S> struct TheoremRow {
+  std::string label;
+  std::string statement;
+  bool lower_bound = false;  // thm:compare bounds its quantity from below
+  bool evaluated = false;    // false: a quantity it needs is missing (see note)
+  bool hypotheses_hold = false;
+  std::string hypotheses;  // what was computed, in words
+  S bound{0};              // in the user's reward units
+  ValueRange<S> actual{S(0), S(0)};  // worst state; an interval where execution has free choices
+  int witness = -1;
+  bool holds = true;  // false only when the hypotheses hold and the whole interval breaks the bound
+  std::string note;
+};
+
+struct AnalysisOptions {
+  bool chunks = true;  // everything that enumerates chunks
+  std::uint64_t max_chunks = 1000000;
+  // Test hook (not reachable from the command line): multiplies a result's
+  // bound, so that a test can feed the panel a deliberately wrong bound.
+  std::map<std::string, double> bound_factor_for_tests;
+};
+
+template <class S> struct Analysis {
+  const Instance<S>* instance = nullptr;
+  RewardScale<S> scale;
+  std::vector<int> support;
+  std::uint64_t supported_chunks = 0;
+  OlcResult<S> olc;
+  OptimalValues<S> optimal;
+  std::map<int, S> vhat_ac;
+  ExecutedValue<S> v_ac;
+  DataStar<S> data_star;
+  std::optional<std::string> data_star_not_optimal, chunk_support_gap, state_support_gap;
+  OlcResult<S> olc_star;
+  ExecutedValue<S> v_tilde_ac;  // D*'s cloned chunk policy
+  bool have_chunks = false;
+  ChunkedFixedPoint<S> fixed_point;
+  ExecutedValue<S> v_plus_ac, v_bullet;
+  OptimalChunkValues<S> v_star_ac;
+  NStepFixedPoint<S> nstep;
+  ExecutedValue<S> v_plus_n;
+  std::vector<TheoremRow<S>> theorems;
+};
+
+namespace detail {
+
+template <class S> std::string eps_text(const S& x) { return to_text(x); }
+
+// Worst case over `states` of gap(s), an interval per state; violated when
+// some state's whole interval exceeds the bound (below it, for lower bounds).
+template <class S, class Gap>
+void evaluate_row(TheoremRow<S>& row, const std::vector<int>& states, Gap gap) {
+  row.evaluated = true;
+  bool first = true;
+  int worst_lo_state = -1;
+  for (int s : states) {
+    ValueRange<S> g = gap(s);
+    if (row.lower_bound) {  // worst = smallest
+      if (first || g.lo < row.actual.lo) row.actual.lo = g.lo, row.witness = s;
+      if (first || g.hi < row.actual.hi) row.actual.hi = g.hi, worst_lo_state = s;
+    } else {
+      if (first || g.hi > row.actual.hi) row.actual.hi = g.hi, row.witness = s;
+      if (first || g.lo > row.actual.lo) row.actual.lo = g.lo, worst_lo_state = s;
+    }
+    first = false;
+  }
+  if (first) {
+    row.evaluated = false;
+    row.note = "no state in scope";
+    return;
+  }
+  bool broken = row.lower_bound ? row.actual.hi < row.bound : row.actual.lo > row.bound;
+  row.holds = !(row.hypotheses_hold && broken);
+  if (!row.holds) row.witness = worst_lo_state;
+}
+
+template <class S> ValueRange<S> point(const S& x) { return {x, x}; }
+
+}  // namespace detail
+
+template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions& options = {}) {
+  const auto& mdp = instance.mdp;
+  const int h = instance.h, n = instance.n;
+  const S gamma = mdp.gamma;
+  Analysis<S> a;
+  a.instance = &instance;
+  a.scale = reward_scale(mdp);
+  check_support_closed(mdp, instance.data, h);
+  a.support = support_states(instance.data);
+  if (options.chunks) a.supported_chunks = check_chunk_limit(mdp, instance.data, h, options.max_chunks);
+  a.olc = open_loop_consistency(mdp, instance.data, h, {options.chunks, options.max_chunks});
+  a.optimal = optimal_values(mdp);
+  a.vhat_ac = behaviour_chunk_value(mdp, instance.data, h);
+  a.v_ac = cloned_chunk_policy_value(mdp, instance.data, h);
+  a.data_star = resolve_data_star(instance, a.optimal);
+  check_support_closed(mdp, a.data_star.data, h);
+  a.data_star_not_optimal = not_optimal_witness(mdp, a.data_star.data, h, a.optimal);
+  a.state_support_gap = state_support_gap(mdp, instance.data, a.data_star.data);
+  a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.max_chunks});
+  a.v_tilde_ac = cloned_chunk_policy_value(mdp, a.data_star.data, h);
+  a.nstep = nstep_fixed_point(mdp, instance.data, n);
+  a.v_plus_n = closed_loop_value(mdp, a.nstep.best);
+  if (options.chunks) {
+    a.have_chunks = true;
+    a.chunk_support_gap = chunk_support_gap(mdp, instance.data, a.data_star.data, h);
+    a.fixed_point = chunked_fixed_point(mdp, instance.data, h, options.max_chunks);
+    a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best);
+    a.v_bullet = closed_loop_value(mdp, first_actions(a.fixed_point.best));
+    a.v_star_ac = optimal_chunk_value(mdp, h, options.max_chunks * 50);
+  }
+
+  const S range = a.scale.range;
+  auto factor = [&](const std::string& label) {
+    auto it = options.bound_factor_for_tests.find(label);
+    return it == options.bound_factor_for_tests.end() ? S(1) : S(it->second);
+  };
+  auto in_units = [&](const S& x) { return range == S(0) ? S(0) : x / range; };  // user units -> [0, 1] scale
+  const auto star_support = support_states(a.data_star.data);
+  const auto& V = a.optimal.V;
+  auto gap_to_star = [&](const ExecutedValue<S>& e) {
+    return [&](int s) { return ValueRange<S>{V[s] - e.hi[s], V[s] - e.lo[s]}; };
+  };
+  std::string star_words = "D* = " + a.data_star.source +
+                           (a.data_star_not_optimal ? " (NOT optimal: " + *a.data_star_not_optimal + ")" : " (optimal)");
+
+  {  // thm:bcvbias
+    TheoremRow<S> row{"thm:bcvbias", "|V_ac - Vhat_ac| <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D weakly eps-OLC"};
+    row.hypotheses_hold = true;
+    row.hypotheses = "D weakly eps_h-OLC with eps_h = " + to_text(a.olc.weak_eps);
+    row.bound = range * bounds::bcvbias(gamma, h, a.olc.weak_eps) * factor(row.label);
+    detail::evaluate_row(row, a.support, [&](int s) {
+      S d1 = abs_value(a.v_ac.lo[s] - a.vhat_ac.at(s)), d2 = abs_value(a.v_ac.hi[s] - a.vhat_ac.at(s));
+      S lo = std::min(d1, d2), hi = std::max(d1, d2);
+      if (a.v_ac.lo[s] <= a.vhat_ac.at(s) && a.vhat_ac.at(s) <= a.v_ac.hi[s]) lo = S(0);
+      return ValueRange<S>{lo, hi};
+    });
+    a.theorems.push_back(row);
+  }
+  {  // corollary:vb
+    TheoremRow<S> row{"corollary:vb", "V* - V~_ac <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D* optimal and weakly eps-OLC"};
+    row.hypotheses_hold = !a.data_star_not_optimal;
+    row.hypotheses = star_words + ", weakly eps_h-OLC with eps_h = " + to_text(a.olc_star.weak_eps);
+    row.bound = range * bounds::corollary_vb(gamma, h, a.olc_star.weak_eps) * factor(row.label);
+    detail::evaluate_row(row, star_support, gap_to_star(a.v_tilde_ac));
+    a.theorems.push_back(row);
+  }
+  {  // thm:ddyn-con needs epsilon-determinism (properties/determinism.hpp).
+  }
+  if (a.have_chunks) {
+    const S eps = std::max(a.olc.strong_eps, a.olc_star.strong_eps);
+    std::string hyp = "D strongly " + to_text(a.olc.strong_eps) + "-OLC, D* strongly " + to_text(a.olc_star.strong_eps) +
+                      "-OLC (eps_h = " + to_text(eps) + "), " + star_words + ", supp(D) " +
+                      (a.chunk_support_gap ? "does NOT contain supp(D*): " + *a.chunk_support_gap : "contains supp(D*)");
+    bool hold = !a.chunk_support_gap;
+    {
+      TheoremRow<S> row{"thm:suboptact", "V* - V+_ac <= eps gamma/(1-gamma) [2/(1-(1-2eps)gamma^h) + 1/(1-(1-eps)gamma^h)]"};
+      row.hypotheses_hold = hold;
+      row.hypotheses = hyp;
+      row.bound = range * bounds::suboptact(gamma, h, eps) * factor(row.label);
+      detail::evaluate_row(row, star_support, gap_to_star(a.v_plus_ac));
+      a.theorems.push_back(row);
+    }
+    {
+      TheoremRow<S> row{"thm:suboptdqc", "V* - V-bullet <= (bound of thm:suboptact) / (1 - gamma)"};
+      row.hypotheses_hold = hold;
+      row.hypotheses = hyp;
+      row.bound = range * bounds::suboptdqc(gamma, h, eps) * factor(row.label);
+      detail::evaluate_row(row, star_support, gap_to_star(a.v_bullet));
+      a.theorems.push_back(row);
+    }
+    {
+      TheoremRow<S> row{"corollary:vb (V*_ac)", "V* - V*_ac <= V* - V~_ac (the first inequality of corollary:vb)"};
+      row.hypotheses_hold = !a.data_star_not_optimal;
+      row.hypotheses = star_words;
+      // Bound per state: V* - V~_ac; reported as the slack-free comparison at the worst state.
+      row.evaluated = true;
+      row.bound = S(0);
+      bool first = true;
+      for (int s : star_support) {
+        S excess = (V[s] - a.v_star_ac.V[s]) - (V[s] - a.v_tilde_ac.hi[s]);  // <= 0 when it holds for every continuation
+        if (first || excess > row.actual.hi) row.actual = {excess, excess}, row.witness = s;
+        first = false;
+      }
+      row.note = "actual = (V* - V*_ac) - (V* - V~_ac) at the worst state; the result says it is <= 0";
+      row.holds = !(row.hypotheses_hold && !first && row.actual.lo > S(0));
+      if (!first) a.theorems.push_back(row);
+    }
+  }
+  (void)in_units;
+  (void)n;
+  return a;
+}
+
+}  // namespace olc

@@ -1,0 +1,104 @@
+// D*, the data of an optimal policy (corollary:vb, thm:suboptact, thm:optvar):
+// which distribution plays it, whether it really is collected by an optimal
+// policy, and whether D covers it.
+#pragma once
+
+#include "mdp/chunk_tree.hpp"
+#include "solvers/optimal.hpp"
+
+#include <optional>
+#include <set>
+#include <string>
+
+namespace olc {
+
+template <class S> struct DataStar {
+  DataDistribution<S> data;
+  std::string source;  // "data_star", "optimal components" or "default"
+};
+
+// data_star when given; else D's components flagged optimal; else the
+// documented default: the optimal policy (lowest-index greedy action at each
+// state) started from P_D(s_t).
+template <class S> DataStar<S> resolve_data_star(const Instance<S>& instance, const OptimalValues<S>& opt) {
+  if (instance.data_star) return {*instance.data_star, "data_star"};
+  DataDistribution<S> flagged;
+  flagged.json_path = instance.data.json_path;
+  S total(0);
+  for (const auto& c : instance.data.components)
+    if (c.optimal) flagged.components.push_back(c), total += c.weight;
+  if (!flagged.components.empty()) {
+    for (auto& c : flagged.components) c.weight /= total;
+    return {flagged, "optimal components"};
+  }
+  const auto& mdp = instance.mdp;
+  Component<S> c;
+  c.name = "default D* (greedy optimal policy from P_D(s_t))";
+  c.json_path = "data_star (default)";
+  c.weight = S(1);
+  c.start = start_distribution(instance.data);
+  c.optimal = true;
+  MarkovBehaviour<S> b;
+  b.steps.resize(1);
+  b.steps[0].at_state.resize(static_cast<std::size_t>(mdp.num_states()));
+  for (int s = 0; s < mdp.num_states(); ++s)
+    b.steps[0].at_state[static_cast<std::size_t>(s)] = {{opt.greedy[static_cast<std::size_t>(s)].front(), S(1)}};
+  c.behaviour = std::move(b);
+  DataDistribution<S> d;
+  d.json_path = c.json_path;
+  d.components.push_back(std::move(c));
+  return {d, "default"};
+}
+
+// "Collected by an optimal policy": every action the data plays, at every
+// state where it plays it within a segment, attains V* there. Returns a
+// description of the first offending (state, action), or nullopt.
+template <class S>
+std::optional<std::string> not_optimal_witness(const Mdp<S>& mdp, const DataDistribution<S>& data, int length,
+                                               const OptimalValues<S>& opt) {
+  for (int s : support_states(data)) {
+    auto m = data_marginals(mdp, data, s, length);
+    for (std::size_t k = 0; k < m.state_action.size(); ++k)
+      for (const auto& [xa, p] : m.state_action[k]) {
+        if (p == S(0)) continue;
+        const auto& g = opt.greedy[static_cast<std::size_t>(xa.first)];
+        if (std::find(g.begin(), g.end(), xa.second) == g.end())
+          return "action '" + mdp.action_names[static_cast<std::size_t>(xa.second)] + "' at state '" +
+                 mdp.state_names[static_cast<std::size_t>(xa.first)] + "' (step " + std::to_string(k) +
+                 " of a segment from '" + mdp.state_names[static_cast<std::size_t>(s)] + "') is not optimal";
+      }
+  }
+  return std::nullopt;
+}
+
+// supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h})) (thm:suboptact).
+// Returns the first (s_t, chunk) of D* that D lacks, or nullopt.
+template <class S>
+std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
+                                             const DataDistribution<S>& star, int h) {
+  auto starts = start_distribution(data);
+  for (int s : support_states(star)) {
+    std::set<std::vector<int>> have;
+    if (starts.count(s)) for_each_supported_chunk(mdp, data, s, h, [&](const ChunkLeaf<S>& leaf) { have.insert(leaf.actions); });
+    std::optional<std::string> gap;
+    for_each_supported_chunk(mdp, star, s, h, [&](const ChunkLeaf<S>& leaf) {
+      if (gap || have.count(leaf.actions)) return;
+      std::string chunk;
+      for (int a : leaf.actions) chunk += (chunk.empty() ? "" : ", ") + mdp.action_names[static_cast<std::size_t>(a)];
+      gap = "D* plays chunk (" + chunk + ") from '" + mdp.state_names[static_cast<std::size_t>(s)] + "', which D does not";
+    });
+    if (gap) return gap;
+  }
+  return std::nullopt;
+}
+
+// supp(P_D(s_t)) contains supp(P_D*(s_t)) (thm:compare).
+template <class S> std::optional<std::string> state_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
+                                                                const DataDistribution<S>& star) {
+  auto starts = start_distribution(data);
+  for (int s : support_states(star))
+    if (!starts.count(s)) return "D* starts at '" + mdp.state_names[static_cast<std::size_t>(s)] + "', which D never does";
+  return std::nullopt;
+}
+
+}  // namespace olc
