@@ -2,15 +2,15 @@
 // X0, X1, X~1, ..., X_{h-1}, X~_{h-1}, Z with D collected by the optimal
 // policy pi(X_i) = 1, pi(X~_i) = 0 from X0. eps_h = 2 delta (1 - delta).
 //
-// Erratum (reports/errata.md): the delta-branch T(X~_{i+1} | X_i, a) is
+// Erratum (reports/errata/thm_bcvbiastight.md): the delta-branch T(X~_{i+1} | X_i, a) is
 // stated for i in {1, ..., h-2}; it must include i = 0 (X0 -> X~1 with
-// probability delta, as the figure draws it), or the data would never leave
-// the X-chain and would be open-loop consistent with eps 0.
+// probability delta, as the figure draws it), or T(.|X0, a) is not a
+// distribution (and sending X0 -> X1 surely misses the bound).
 #pragma once
 
-#include "mdp/data.hpp"
-
 #include <string>
+
+#include "mdp/data.hpp"
 
 namespace olc::constructions {
 
@@ -20,7 +20,8 @@ struct BcvbiasTightParameters {
 };
 
 // Requires h >= 2 (the theorem's h > 1) and delta in [0, 1].
-template <class S> Instance<S> thm_bcvbiastight(const BcvbiasTightParameters& p, const S& gamma, const S& delta) {
+template <class S>
+Instance<S> thm_bcvbiastight(const BcvbiasTightParameters& p, const S& gamma, const S& delta) {
   const int h = p.h;
   std::vector<std::string> states{"X0"};
   for (int i = 1; i < h; ++i) {
