@@ -176,3 +176,33 @@ TEST(OlcCheckErrors, ChunkLimitNamesTheOption) {
   EXPECT_EQ(run.out, "");
   EXPECT_NE(run.err.find("--max-chunks 4"), std::string::npos) << run.err;
 }
+
+// Every bundled example: exit 0 and exact OLC values ("p/q" strings) in JSON.
+TEST(OlcCheckExamples, EveryBundledExamplePrintsExactValues) {
+  int seen = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(OLC_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".json") continue;
+    ++seen;
+    auto run = run_olc_check("--json " + entry.path().string());
+    ASSERT_EQ(run.exit_code, 0) << entry.path() << "\n" << run.err;
+    auto report = nlohmann::json::parse(run.out);
+    for (const char* key : {"weak_eps", "strong_eps"}) {
+      ASSERT_TRUE(report[key].is_string()) << entry.path() << " " << key;
+      EXPECT_NE(report[key].get<std::string>().find_first_of("0123456789"), std::string::npos);
+    }
+    EXPECT_TRUE(report.contains("theorems")) << entry.path();
+  }
+  EXPECT_GE(seen, 3);
+}
+
+TEST(OlcCheckExamples, SegmentsExampleMatchesTheHandComputedFork) {
+  auto run = run_olc_check("--json " + std::string(OLC_SOURCE_DIR) + "/examples/segments.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto report = nlohmann::json::parse(run.out);
+  EXPECT_EQ(report["weak_eps"], "1/2");
+  EXPECT_EQ(report["per_state"]["A"]["V_star"], "225/76");
+  EXPECT_EQ(report["per_state"]["A"]["Vhat_ac"], "45/19");
+  EXPECT_EQ(report["per_state"]["A"]["V_ac"], "225/152");
+  EXPECT_EQ(report["per_state"]["A"]["V_bullet"]["lo"], "0");  // B and C are uncovered
+  EXPECT_EQ(report["uncovered_states"]["V_bullet"], (nlohmann::json{"B", "C"}));
+}

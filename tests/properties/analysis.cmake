@@ -1,0 +1,1 @@
+olc_test(test_analysis properties/test_analysis.cpp properties)

@@ -1,0 +1,76 @@
+// The analysis behind olc_check: the theorem panel and reward rescaling.
+#include "mdp/json_io.hpp"
+#include "properties/analysis.hpp"
+#include "support/instances.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace olc;
+
+namespace {
+const TheoremRow<Rational>& row(const Analysis<Rational>& a, const std::string& label) {
+  for (const auto& r : a.theorems)
+    if (r.label == label) return r;
+  throw std::runtime_error("no panel row " + label);
+}
+}  // namespace
+
+TEST(TheoremPanel, ForkRowsAreComputedFromTheKernel) {
+  auto instance = read_instance_string(test::fork_mdp(test::fork_components));
+  auto a = analyse_instance(instance);
+  const auto& bias = row(a, "thm:bcvbias");
+  EXPECT_TRUE(bias.hypotheses_hold);
+  EXPECT_EQ(bias.bound, bounds::bcvbias(Rational(9, 10), 2, Rational(1, 2)));
+  // |V_ac - Vhat_ac| at A = 45/19 - 225/152 (hand-computed in test_values).
+  EXPECT_EQ(bias.actual.lo, Rational(45, 19) - Rational(225, 152));
+  EXPECT_TRUE(bias.holds);
+}
+
+// The VIOLATED path: a deliberately wrong bound (the true one times 1/10) fed
+// to the panel through its test hook must be reported as violated, with the
+// witness state.
+TEST(TheoremPanel, AWrongBoundIsReportedViolated) {
+  auto instance = read_instance_string(test::fork_mdp(test::fork_components));
+  AnalysisOptions options;
+  options.bound_factor_for_tests["thm:bcvbias"] = 0.1;
+  auto a = analyse_instance(instance, options);
+  const auto& bias = row(a, "thm:bcvbias");
+  EXPECT_FALSE(bias.holds);
+  EXPECT_EQ(bias.witness, 0);
+  EXPECT_TRUE(row(a, "thm:suboptact").holds);
+}
+
+// A bound whose hypothesis fails is never reported violated.
+TEST(TheoremPanel, NoViolationWithoutTheHypotheses) {
+  auto instance = read_instance_string(test::fork_mdp(test::fork_components));
+  // D* that plays v at B, which is not optimal (Q*(B, v) < V*(B)).
+  auto star = read_instance_string(test::fork_mdp(R"({"components": [{"weight": 1, "start": {"A": 1},
+      "policy": {"A": {"u": 1}, "B": {"v": 1}, "C": {"u": 1}}}]})"));
+  instance.data_star = star.data;
+  AnalysisOptions options;
+  options.bound_factor_for_tests["corollary:vb"] = 0;
+  auto a = analyse_instance(instance, options);
+  ASSERT_TRUE(a.data_star_not_optimal.has_value());
+  EXPECT_NE(a.data_star_not_optimal->find("'v' at state 'B'"), std::string::npos) << *a.data_star_not_optimal;
+  EXPECT_FALSE(row(a, "corollary:vb").hypotheses_hold);
+  EXPECT_TRUE(row(a, "corollary:vb").holds);
+}
+
+// Rewards outside [0, 1]: r' = (r - min) / range; the bound in user units is
+// range times the bound of the rescaled MDP, and an affine change of rewards
+// leaves the panel's verdicts and ratios unchanged.
+TEST(TheoremPanel, RewardsOutsideTheUnitIntervalAreRescaled) {
+  auto instance = read_instance_string(test::fork_mdp(test::fork_components));
+  auto scaled = instance;
+  for (auto& r : scaled.mdp.rewards) r = Rational(3) * r - Rational(2);  // rewards now in [-2, 1]
+  auto a = analyse_instance(instance), b = analyse_instance(scaled);
+  EXPECT_FALSE(a.scale.rescaled);
+  EXPECT_TRUE(b.scale.rescaled);
+  EXPECT_EQ(b.scale.offset, Rational(-2));
+  EXPECT_EQ(b.scale.range, Rational(3));
+  for (const auto& label : {"thm:bcvbias", "thm:suboptact"}) {
+    // 3r - 2 rescales back to r itself, so bounds and gaps scale by exactly 3.
+    EXPECT_EQ(row(b, label).bound, Rational(3) * row(a, label).bound) << label;
+    EXPECT_EQ(row(b, label).actual.hi, Rational(3) * row(a, label).actual.hi) << label;
+  }
+}
