@@ -24,6 +24,8 @@ target_compile_options(olc_kernel PUBLIC -Wall -Wextra)
 
 add_executable(olc_check cli/olc_check.cpp)
 target_link_libraries(olc_check PRIVATE olc_kernel CLI11::CLI11)
+add_subdirectory(reports)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(bench)
