@@ -1,0 +1,331 @@
+// olc_sweep: bound versus actual for a result of the paper, as CSV (and
+// plots): over a parameter grid of its construction (tightness results) or
+// over seeded random instances meeting its hypotheses (bounds). --all
+// regenerates every default sweep, its plot and an index page.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "reports/index.hpp"
+#include "reports/plot.hpp"
+#include "reports/sweep.hpp"
+
+#ifndef OLC_SOURCE_DIR
+#define OLC_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using namespace olc;
+using namespace olc::reports;
+namespace fs = std::filesystem;
+
+constexpr int exit_failure = 1, exit_bad_usage = 2, exit_violated = 3, exit_interrupted = 130;
+
+std::atomic<bool> interrupted{false};
+
+extern "C" void on_sigint(int) {
+  if (interrupted.exchange(true)) _exit(exit_interrupted);  // a second Ctrl-C: stop at once (rows are whole lines)
+}
+
+struct Usage : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Writes a whole string with write(2): each row is one call, so the file
+// holds whole rows only, whenever the program stops.
+void write_all(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(std::string("write failed: ") + std::strerror(errno));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+std::pair<int, int> parse_range(const std::string& text, const std::string& option) {
+  auto colon = text.find(':');
+  try {
+    std::size_t used = 0;
+    if (colon == std::string::npos) {
+      int v = std::stoi(text, &used);
+      if (used != text.size()) throw std::invalid_argument("");
+      return {v, v};
+    }
+    int lo = std::stoi(text.substr(0, colon), &used);
+    if (used != colon) throw std::invalid_argument("");
+    std::string rest = text.substr(colon + 1);
+    int hi = std::stoi(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("");
+    if (hi < lo) throw std::invalid_argument("");
+    return {lo, hi};
+  } catch (const std::exception&) {
+    throw Usage(option + " '" + text + "': expected lo:hi or a single integer");
+  }
+}
+
+struct Options {
+  std::string label;
+  std::vector<std::string> grid;
+  int random = -1;
+  std::optional<std::uint64_t> seed;
+  std::string states, actions, horizons;
+  std::string output;
+  bool plot = false;
+  std::string x_axis;
+  std::string replot;
+  bool all = false;
+  std::string out_dir = "sweeps";
+  bool list = false;
+  bool quiet = false;
+};
+
+Plan make_plan(const Sweep& sweep, const Options& o) {
+  Plan plan;
+  for (const auto& g : o.grid) plan.grid.push_back(parse_grid_axis(g));
+  plan.count = o.random;
+  plan.seed = o.seed;
+  if (!o.states.empty() || !o.actions.empty() || !o.horizons.empty()) {
+    auto r = sweep.random_options;
+    if (!o.states.empty()) std::tie(r.min_states, r.max_states) = parse_range(o.states, "--states");
+    if (!o.actions.empty()) std::tie(r.min_actions, r.max_actions) = parse_range(o.actions, "--actions");
+    if (!o.horizons.empty()) std::tie(r.min_h, r.max_h) = parse_range(o.horizons, "--horizons");
+    if (r.min_states < 1 || r.min_actions < 1 || r.min_h < 2)
+      throw Usage("random instances need at least 1 state, 1 action and h >= 2");
+    plan.random_options = r;
+  }
+  if (sweep.kind == Kind::tightness && (plan.count >= 0 || plan.seed || plan.random_options))
+    throw Usage(sweep.label + " is a tightness result: give --grid, not --random/--seed/--states/--actions/--horizons");
+  if (sweep.kind == Kind::bound && !plan.grid.empty())
+    throw Usage(sweep.label + " is a bound checked on random instances: give --random N [--seed S], not --grid");
+  grid_points(sweep, plan.grid);  // validates the grid before any output
+  return plan;
+}
+
+std::string plan_text(const Sweep& sweep, const Plan& plan, const Summary& summary) {
+  if (sweep.kind == Kind::bound) {
+    int count = plan.count >= 0 ? plan.count : sweep.default_count;
+    auto seed = plan.seed.value_or(sweep.default_seed);
+    return std::to_string(summary.rows) + " of " + std::to_string(count) + " random instances, seeds " +
+           std::to_string(seed) + ".." + std::to_string(seed + static_cast<std::uint64_t>(count) - 1);
+  }
+  std::string grid;
+  for (const auto& p : sweep.parameters) {
+    std::string values = p.default_values;
+    for (const auto& g : plan.grid)
+      if (g.name == p.name) {
+        values.clear();
+        for (const auto& v : g.values) values += (values.empty() ? "" : ",") + to_text(v);
+      }
+    grid += (grid.empty() ? "" : ", ") + p.name + " in {" + values + "}";
+  }
+  return std::to_string(summary.rows) + " grid points: " + grid;
+}
+
+std::function<void(int, int)> progress_for(const std::string& label, bool quiet) {
+  if (quiet || !isatty(STDERR_FILENO)) return {};
+  return [label](int done, int total) {
+    std::cerr << "\r" << label << ": " << done << "/" << total << " rows" << (done == total ? "\n" : "") << std::flush;
+  };
+}
+
+// Runs one sweep into `fd`; returns its summary.
+Summary run_into(const Sweep& sweep, const Plan& plan, int fd, bool quiet) {
+  return run_sweep(
+      sweep, plan, [fd](const std::string& line) { write_all(fd, line); }, progress_for(sweep.label, quiet),
+      &interrupted);
+}
+
+void print_summary(std::ostream& out, const Sweep& sweep, const Summary& s) {
+  out << sweep.label << ": " << s.rows << " rows, " << s.in_scope << " in scope, " << s.violations << " violations, "
+      << s.errors << " errors";
+  if (s.max_ratio) out << ", ratio in [" << decimal_text(*s.min_ratio) << ", " << decimal_text(*s.max_ratio) << "]";
+  if (s.interrupted) out << " (interrupted)";
+  out << "\n";
+}
+
+int status_of(const Summary& s) {
+  if (s.interrupted) return exit_interrupted;
+  return s.violations || s.errors ? exit_violated : 0;
+}
+
+std::string erratum_for(const Sweep& sweep, const fs::path& out_dir) {
+  const fs::path errata = fs::path(OLC_SOURCE_DIR) / "reports" / "errata";
+  for (const auto& name : {file_stem(sweep.label) + ".md", sweep.label + ".md"}) {
+    std::error_code ec;
+    if (fs::exists(errata / name, ec))
+      return fs::relative(fs::absolute(errata / name), fs::absolute(out_dir), ec).string();
+  }
+  return "";
+}
+
+int run_all(const Options& o) {
+  const fs::path dir(o.out_dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create " + dir.string() + ": " + ec.message());
+  std::vector<IndexEntry> entries;
+  int status = 0;
+  for (const auto& sweep : registry()) {
+    Options local = o;
+    if (sweep.kind == Kind::tightness)
+      local.random = -1, local.seed.reset(), local.states = local.actions = local.horizons = "";
+    Plan plan = make_plan(sweep, local);
+    IndexEntry e;
+    e.sweep = &sweep;
+    e.stem = file_stem(sweep.label);
+    const std::string csv = (dir / (e.stem + ".csv")).string();
+    int fd = ::open(csv.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) throw std::runtime_error("cannot write " + csv + ": " + std::strerror(errno));
+    try {
+      e.summary = run_into(sweep, plan, fd, o.quiet);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    ::close(fd);
+    print_summary(std::cout, sweep, e.summary);
+    if (e.summary.interrupted) return exit_interrupted;
+    e.plan = plan_text(sweep, plan, e.summary);
+    try {
+      plot_sweep(sweep, read_csv(csv), (dir / e.stem).string());
+    } catch (const std::exception& error) {
+      e.plot_error = error.what();
+      std::cerr << "olc_sweep: " << sweep.label << ": " << error.what() << "\n";
+      status = exit_failure;
+    }
+    e.erratum = erratum_for(sweep, dir);
+    if (status_of(e.summary)) status = status ? status : status_of(e.summary);
+    entries.push_back(std::move(e));
+  }
+  const std::string index = (dir / "index.md").string();
+  std::ofstream out(index);
+  out << index_markdown(entries);
+  if (!out.flush()) throw std::runtime_error("cannot write " + index);
+  std::cout << "index: " << index << "\n";
+  return status;
+}
+
+void list_sweeps() {
+  for (const auto& s : registry()) {
+    std::cout << s.label << "  (" << (s.kind == Kind::tightness ? "tightness" : "bound") << ") " << s.title << "\n";
+    if (s.kind == Kind::tightness)
+      for (const auto& p : s.parameters)
+        std::cout << "    --grid " << p.name << "=...   " << p.description << " (default " << p.default_values << ")\n";
+    else
+      std::cout << "    --random N (default " << s.default_count << ") --seed S (default " << s.default_seed << ")\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{
+      "olc_sweep: bound versus actual for a result of the paper, as CSV (and SVG/PNG plots with gnuplot).\n"
+      "Tightness results: the construction over a parameter grid (--grid). Bounds: seeded random instances\n"
+      "meeting the hypotheses, each hypothesis constant computed on the instance (--random, --seed).\n"
+      "Exact arithmetic; CSV columns: the parameters (or seed and instance size), the hypothesis constants,\n"
+      "bound, actual, ratio (p/q, each with a _decimal column), in_scope, holds, note.\n"
+      "Exit status: 0 every row agrees with the statement; 1 a file or gnuplot failed; 2 bad options;\n"
+      "3 some row violates the statement or failed to compute; 130 interrupted (the CSV holds the rows done).\n"
+      "Examples:\n"
+      "  olc_sweep --list\n"
+      "  olc_sweep thm:bcvbiastight --grid h=2,3 gamma=9/10 delta=0:1/2:1/20 -o bias.csv --plot\n"
+      "  olc_sweep thm:suboptact --random 200 --seed 7 --states 2:6 -o subopt.csv --plot\n"
+      "  olc_sweep --all --out reports/sweeps",
+      "olc_sweep"};
+  app.add_option("label", o.label, "the result's label in the paper, e.g. thm:bcvbias (see --list)");
+  app.add_option("--grid", o.grid,
+                 "tightness: a parameter's values, name=lo:hi:step (inclusive, exact: 0:1/2:1/10), name=v1,v2,... "
+                 "or name=v; repeat or list several; unset parameters take their defaults (see --list)");
+  app.add_option("--random", o.random, "bounds: the number of random instances (default per result)")
+      ->check(CLI::Range(0, 100000000));
+  app.add_option("--seed", o.seed, "bounds: the first seed (instances use seed, seed+1, ...)");
+  app.add_option("--states", o.states, "bounds: number of states of the random instances, lo:hi (default 2:5)");
+  app.add_option("--actions", o.actions, "bounds: number of actions, lo:hi (default 2:3)");
+  app.add_option("--horizons", o.horizons, "bounds: critic chunk length h, lo:hi (default 2:4)");
+  app.add_option("-o,--output", o.output, "write the CSV to FILE (default: standard output)");
+  app.add_flag("--plot", o.plot, "also write FILE's plot: FILE without .csv + .svg, .png and the gnuplot script .gp");
+  app.add_option("--x", o.x_axis, "tightness plots: the column on the x-axis (default per result, e.g. eps)");
+  app.add_option("--replot", o.replot, "plot an existing CSV of LABEL (e.g. an interrupted run) instead of sweeping");
+  app.add_flag("--all", o.all, "run every default sweep, plot each, and write DIR/index.md");
+  app.add_option("--out", o.out_dir, "--all: the output directory (default: sweeps)");
+  app.add_flag("--list", o.list, "list the results with a sweep, their parameters and defaults");
+  app.add_flag("-q,--quiet", o.quiet, "no progress on standard error (shown only when it is a terminal)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? 0 : exit_bad_usage;
+  }
+  struct sigaction action {};
+  action.sa_handler = on_sigint;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  try {
+    if (o.list) {
+      list_sweeps();
+      return 0;
+    }
+    if (o.all) {
+      if (!o.label.empty() || !o.grid.empty() || !o.output.empty() || !o.replot.empty())
+        throw Usage("--all runs every default sweep: give no label, --grid, -o or --replot with it");
+      return run_all(o);
+    }
+    if (o.label.empty()) throw Usage("give a result's label (see --list), or --all");
+    const Sweep* sweep = find_sweep(o.label);
+    if (!sweep) throw Usage("no sweep for '" + o.label + "' (see --list)");
+    if (!o.replot.empty()) {
+      std::string base = o.replot.size() > 4 && o.replot.substr(o.replot.size() - 4) == ".csv"
+                             ? o.replot.substr(0, o.replot.size() - 4)
+                             : o.replot;
+      auto files = plot_sweep(*sweep, read_csv(o.replot), base, o.x_axis);
+      std::cerr << "plot: " << files.svg << ", " << files.png << "\n";
+      return 0;
+    }
+    if (o.plot && o.output.empty()) throw Usage("--plot needs -o FILE.csv (the plot goes beside it)");
+    if (!o.x_axis.empty() && !o.plot) throw Usage("--x needs --plot");
+    Plan plan = make_plan(*sweep, o);
+    int fd = STDOUT_FILENO;
+    if (!o.output.empty()) {
+      fd = ::open(o.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0) throw std::runtime_error("cannot write " + o.output + ": " + std::strerror(errno));
+    }
+    Summary summary = run_into(*sweep, plan, fd, o.quiet);
+    if (fd != STDOUT_FILENO) ::close(fd);
+    print_summary(std::cerr, *sweep, summary);
+    if (summary.interrupted) {
+      std::cerr << "olc_sweep: interrupted; " << (o.output.empty() ? "the output" : o.output) << " holds the "
+                << summary.rows << " rows done\n";
+      return exit_interrupted;
+    }
+    if (o.plot) {
+      std::string base = o.output.size() > 4 && o.output.substr(o.output.size() - 4) == ".csv"
+                             ? o.output.substr(0, o.output.size() - 4)
+                             : o.output;
+      auto files = plot_sweep(*sweep, read_csv(o.output), base, o.x_axis);
+      std::cerr << "plot: " << files.svg << ", " << files.png << "\n";
+    }
+    return status_of(summary);
+  } catch (const Usage& e) {
+    std::cerr << "olc_sweep: " << e.what() << "\n";
+    return exit_bad_usage;
+  } catch (const SweepError& e) {
+    std::cerr << "olc_sweep: " << e.what() << "\n";
+    return exit_bad_usage;
+  } catch (const std::exception& e) {
+    std::cerr << "olc_sweep: " << e.what() << "\n";
+    return exit_failure;
+  }
+}

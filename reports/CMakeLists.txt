@@ -1,0 +1,10 @@
+# Sweeps (bound versus actual as CSV), their gnuplot plots and the index
+# page (issue 7): the olc_reports library and the olc_sweep program.
+add_library(olc_reports sweep.cpp sweeps_bias.cpp sweeps_suboptimality.cpp sweeps_closed_loop.cpp plot.cpp index.cpp)
+target_link_libraries(olc_reports PUBLIC olc_kernel)
+
+add_executable(olc_sweep ${PROJECT_SOURCE_DIR}/cli/olc_sweep.cpp)
+target_link_libraries(olc_sweep PRIVATE olc_reports CLI11::CLI11)
+target_compile_definitions(olc_sweep PRIVATE OLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Beside olc_check at the top of the build tree.
+set_target_properties(olc_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

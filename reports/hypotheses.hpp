@@ -1,0 +1,105 @@
+// What the bound sweeps need around the kernel: the random instance
+// families that meet a result's hypotheses by design, and small checks that
+// the hypotheses really hold, computed on the instance (never assumed).
+#pragma once
+
+#include <algorithm>
+#include <set>
+#include <string>
+
+#include "mdp/chunk_tree.hpp"
+#include "mdp/random_instances.hpp"
+#include "solvers/optimal.hpp"
+
+namespace olc::reports {
+
+// The paper's r in [0, 1]: every closed form assumes it.
+inline bool rewards_in_unit_interval(const Mdp<Rational>& mdp) {
+  for (int s = 0; s < mdp.num_states(); ++s)
+    for (int a = 0; a < mdp.num_actions(); ++a)
+      if (mdp.available(s, a) && (mdp.reward(s, a) < 0 || mdp.reward(s, a) > 1)) return false;
+  return true;
+}
+
+// D*: a stationary optimal policy, uniform over every greedy action, started
+// uniformly from every state (so supp(P_D*(s_t)) is every state and closed).
+inline Component<Rational> optimal_component(const Mdp<Rational>& mdp, const OptimalValues<Rational>& opt) {
+  Component<Rational> c;
+  c.name = "optimal policy (uniform over greedy actions)";
+  c.json_path = "data_star.components[0]";
+  c.weight = 1;
+  c.optimal = true;
+  MarkovBehaviour<Rational> b;
+  b.steps.resize(1);
+  b.steps[0].at_state.resize(static_cast<std::size_t>(mdp.num_states()));
+  for (int s = 0; s < mdp.num_states(); ++s) {
+    c.start[s] = Rational(1, mdp.num_states());
+    const auto& greedy = opt.greedy[static_cast<std::size_t>(s)];
+    for (int a : greedy)
+      b.steps[0].at_state[static_cast<std::size_t>(s)].push_back({a, Rational(1, static_cast<int>(greedy.size()))});
+  }
+  c.behaviour = std::move(b);
+  return c;
+}
+
+inline DataDistribution<Rational> single(Component<Rational> c) {
+  DataDistribution<Rational> d;
+  d.json_path = "data_star";
+  d.components.push_back(std::move(c));
+  return d;
+}
+
+// D = w* D* + (1 - w*) D_random (the random components keep their relative weights).
+inline DataDistribution<Rational> mix_with(const DataDistribution<Rational>& random_data,
+                                           const Component<Rational>& star, const Rational& weight_star) {
+  DataDistribution<Rational> d;
+  if (weight_star != 0) {
+    d.components.push_back(star);
+    d.components.back().weight = weight_star;
+    d.components.back().json_path = "data.components[0]";
+  }
+  if (weight_star != 1)
+    for (const auto& c : random_data.components) {
+      d.components.push_back(c);
+      d.components.back().weight = c.weight * (1 - weight_star);
+      d.components.back().json_path = "data.components[" + std::to_string(d.components.size() - 1) + "]";
+    }
+  return d;
+}
+
+// "Collected by an optimal policy", computed: every action the data plays at
+// a state within the segment (P_D(s_{t+k} = x, a_{t+k} = a | s_t) > 0) attains V*(x).
+inline bool data_is_optimal(const Mdp<Rational>& mdp, const DataDistribution<Rational>& data, int length,
+                            const OptimalValues<Rational>& opt) {
+  for (int s : support_states(data)) {
+    auto m = data_marginals(mdp, data, s, length);
+    for (int k = 0; k < length; ++k)
+      for (const auto& [xa, p] : m.state_action[static_cast<std::size_t>(k)]) {
+        if (p == 0) continue;
+        const auto& greedy = opt.greedy[static_cast<std::size_t>(xa.first)];
+        if (std::find(greedy.begin(), greedy.end(), xa.second) == greedy.end()) return false;
+      }
+  }
+  return true;
+}
+
+// supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h})), computed on both chunk trees.
+inline bool chunk_support_contains(const Mdp<Rational>& mdp, const DataDistribution<Rational>& data,
+                                   const DataDistribution<Rational>& star, int h) {
+  auto supported = [&](const DataDistribution<Rational>& d) {
+    std::set<std::pair<int, std::vector<int>>> out;
+    for (int s : support_states(d))
+      for_each_supported_chunk(mdp, d, s, h, [&](const ChunkLeaf<Rational>& leaf) { out.insert({s, leaf.actions}); });
+    return out;
+  };
+  auto big = supported(data), small = supported(star);
+  return std::includes(big.begin(), big.end(), small.begin(), small.end());
+}
+
+// supp(P_D(s_t)) contains supp(P_D*(s_t)).
+inline bool state_support_contains(const DataDistribution<Rational>& data, const DataDistribution<Rational>& star) {
+  auto big = support_states(data), small = support_states(star);
+  return std::includes(big.begin(), big.end(), small.begin(), small.end());
+}
+
+}  // namespace olc::reports

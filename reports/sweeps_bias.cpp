@@ -1,0 +1,177 @@
+// Sweeps of the value-bias results: thm:bcvbias, thm:bcvbiastight,
+// corollary:vb (and corollary:vbtight once its construction lands).
+#include "constructions/thm_bcvbiastight.hpp"
+#include "properties/bounds.hpp"
+#include "properties/olc.hpp"
+#include "reports/sweep_util.hpp"
+#include "solvers/chunk_values.hpp"
+
+namespace olc::reports::detail {
+
+namespace {
+
+Sweep bcvbias() {
+  Sweep s;
+  s.label = "thm:bcvbias";
+  s.title = "AC value bias under weak OLC";
+  s.kind = Kind::bound;
+  s.relation = Relation::upper;
+  s.statement =
+      "If D is weakly eps_h-open-loop consistent, then for every s_t in supp(P_D(s_t)): "
+      "abs(V_ac(s_t) - Vhat_ac(s_t)) <= gamma eps_h / ((1-gamma)(1-(1-eps_h) gamma^h)).";
+  s.actual_text = "max_s abs(V_ac - Vhat_ac)";
+  s.bound_text = "gamma eps / ((1-gamma)(1-(1-eps) gamma^h))";
+  s.columns = instance_columns();
+  s.columns.push_back({"eps", ColumnType::rational, "weak eps_h-OLC of D, computed (properties/olc.hpp)"});
+  s.columns.push_back({"state", ColumnType::text, "the state attaining actual"});
+  s.notes =
+      "Random instances of mdp/random_instances.hpp (data starts in every state, so Vhat_ac is defined "
+      "everywhere); eps is the least weak eps for which def:olc holds.";
+  s.default_count = 40;
+  s.default_seed = 1;
+  s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
+    auto instance = random::random_instance(seed, o);
+    const auto& mdp = instance.mdp;
+    const int h = instance.h;
+    Cells c;
+    describe(instance, c);
+    auto olc = open_loop_consistency(mdp, instance.data, h, {false});
+    auto vhat = behaviour_chunk_value(mdp, instance.data, h);
+    auto vac = cloned_chunk_policy_value(mdp, instance.data, h);
+    Rational worst(0);
+    int at = -1;
+    for (const auto& [st, value] : vhat) {
+      Rational d = std::max(abs_value(vac.lo[static_cast<std::size_t>(st)] - value),
+                            abs_value(vac.hi[static_cast<std::size_t>(st)] - value));
+      if (at < 0 || d > worst) worst = d, at = st;
+    }
+    c["eps"] = olc.weak_eps;
+    c["state"] = state_name(mdp, at);
+    c["bound"] = bounds::bcvbias(mdp.gamma, h, olc.weak_eps);
+    c["actual"] = worst;
+    c["in_scope"] = rewards_in_unit_interval(mdp);
+    return c;
+  };
+  return s;
+}
+
+Sweep bcvbiastight() {
+  Sweep s;
+  s.label = "thm:bcvbiastight";
+  s.title = "worst-case AC value bias, both signs";
+  s.kind = Kind::tightness;
+  s.relation = Relation::equal;
+  s.statement =
+      "For h > 1, gamma in [0,1), eps_h in [0,1/2] the 2h-state MDP of proof:bcvbiastight, with D collected by "
+      "its optimal policy from X0, is weakly eps_h-OLC (eps_h = 2 delta (1-delta)) and attains "
+      "Vhat_ac(X0) - V_ac(X0) = gamma eps_h / ((1-gamma)(1-(1-eps_h) gamma^h)); with the rewards flipped, "
+      "V_ac(X0) - Vhat_ac(X0) attains the same value.";
+  s.actual_text = "signed bias at X0 (flip=0: Vhat_ac - V_ac, flip=1: V_ac - Vhat_ac)";
+  s.bound_text = "gamma eps / ((1-gamma)(1-(1-eps) gamma^h)) at the computed eps";
+  s.parameters = {{"h", true, "critic chunk length", "2,3,5"},
+                  {"gamma", false, "discount", "1/2,9/10"},
+                  {"delta", false, "branch probability; eps_h = 2 delta (1 - delta)", "0:1/2:1/20"},
+                  {"flip", true, "0: rewards as written, 1: rewards flipped (the other sign)", "0,1"}};
+  s.columns = {{"eps", ColumnType::rational, "weak eps_h-OLC of D, computed"},
+               {"eps_stated", ColumnType::rational, "2 delta (1 - delta), the proof's eps_h"},
+               {"eps_is_stated", ColumnType::flag, "computed eps equals 2 delta (1 - delta)", true}};
+  s.x_axis = "eps";
+  s.x_parameter = "delta";
+  s.notes =
+      "Erratum (reports/errata/thm_bcvbiastight.md): the delta-branch X0 -> X~1 must be included (i = 0), "
+      "and flipping the rewards flips r(Z) too.";
+  s.check_point = [](const Point& p) {
+    std::string why = require(p.at("h") >= 2, "the theorem needs h > 1");
+    if (why.empty()) why = in_unit_interval(p, "gamma", false, true);
+    if (why.empty()) why = in_unit_interval(p, "delta", false, false);
+    if (why.empty()) why = require(p.at("flip") == 0 || p.at("flip") == 1, "flip is 0 or 1");
+    return why;
+  };
+  s.evaluate = [](const Point& p) {
+    const int h = as_int(p.at("h"));
+    const Rational gamma = p.at("gamma"), delta = p.at("delta");
+    const bool flip = p.at("flip") == 1;
+    auto instance = constructions::thm_bcvbiastight<Rational>({h, !flip}, gamma, delta);
+    const auto& mdp = instance.mdp;
+    auto olc = open_loop_consistency(mdp, instance.data, h, {false});
+    auto vhat = behaviour_chunk_value(mdp, instance.data, h);
+    auto vac = cloned_chunk_policy_value(mdp, instance.data, h);
+    const int x0 = 0;
+    if (!vac.exact_at(x0)) throw std::runtime_error("V_ac(X0) is an interval");
+    Cells c;
+    c["eps"] = olc.weak_eps;
+    c["eps_stated"] = 2 * delta * (1 - delta);
+    c["eps_is_stated"] = olc.weak_eps == 2 * delta * (1 - delta);
+    c["bound"] = bounds::bcvbias(gamma, h, olc.weak_eps);
+    c["actual"] = flip ? vac.lo[x0] - vhat.at(x0) : vhat.at(x0) - vac.lo[x0];
+    c["in_scope"] = rewards_in_unit_interval(mdp);
+    return c;
+  };
+  return s;
+}
+
+Sweep corollary_vb() {
+  Sweep s;
+  s.label = "corollary:vb";
+  s.title = "optimality gap of AC policies, D* optimal and weakly OLC";
+  s.kind = Kind::bound;
+  s.relation = Relation::upper;
+  s.statement =
+      "If D* is collected by an optimal policy and is weakly eps_h-OLC, then for every s_t in supp(P_D*(s_t)): "
+      "V*(s_t) - V*_ac(s_t) <= V*(s_t) - V~_ac(s_t) <= gamma eps_h / ((1-gamma)(1-(1-eps_h) gamma^h)).";
+  s.actual_text = "max_s V* - V~_ac";
+  s.bound_text = "gamma eps / ((1-gamma)(1-(1-eps) gamma^h))";
+  s.columns = instance_columns();
+  s.columns.push_back({"eps", ColumnType::rational, "weak eps_h-OLC of D*, computed"});
+  s.columns.push_back({"optimal", ColumnType::flag, "D* plays only actions attaining V* (computed)"});
+  s.columns.push_back({"gap_star_ac", ColumnType::rational, "max_s V* - V*_ac (V*_ac over all A^h chunks)"});
+  s.columns.push_back({"chain", ColumnType::flag, "V*_ac >= V~_ac at every state (the first inequality)", true});
+  s.columns.push_back({"state", ColumnType::text, "the state attaining actual"});
+  s.notes =
+      "D* = a stationary optimal policy (uniform over the greedy actions) started from every state, on the "
+      "MDP of a random instance; its optimality is checked, not assumed.";
+  s.default_count = 30;
+  s.default_seed = 101;
+  s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
+    auto instance = random::random_instance(seed, o);
+    const auto& mdp = instance.mdp;
+    const int h = instance.h;
+    Cells c;
+    describe(instance, c);
+    auto opt = optimal_values(mdp);
+    auto star = single(optimal_component(mdp, opt));
+    const bool optimal = data_is_optimal(mdp, star, h, opt);
+    auto olc = open_loop_consistency(mdp, star, h, {false});
+    auto cloned = cloned_chunk_policy_value(mdp, star, h);
+    auto best = optimal_chunk_value(mdp, h);
+    auto states = support_states(star);
+    Gap gap = worst_gap(opt.V, cloned, states);
+    Rational star_gap(0);
+    bool chain = true;
+    for (int st : states) {
+      star_gap = std::max(star_gap, opt.V[static_cast<std::size_t>(st)] - best.V[static_cast<std::size_t>(st)]);
+      chain = chain && best.V[static_cast<std::size_t>(st)] >= cloned.hi[static_cast<std::size_t>(st)];
+    }
+    c["eps"] = olc.weak_eps;
+    c["optimal"] = optimal;
+    c["gap_star_ac"] = star_gap;
+    c["chain"] = chain;
+    c["state"] = state_name(mdp, gap.state);
+    c["bound"] = bounds::corollary_vb(mdp.gamma, h, olc.weak_eps);
+    c["actual"] = gap.value;
+    c["in_scope"] = optimal && rewards_in_unit_interval(mdp);
+    c["note"] = interval_note(gap);
+    return c;
+  };
+  return s;
+}
+
+}  // namespace
+
+void add_bias_sweeps(std::vector<Sweep>& out) {
+  out.push_back(bcvbias());
+  out.push_back(bcvbiastight());
+  out.push_back(corollary_vb());
+}
+
+}  // namespace olc::reports::detail
