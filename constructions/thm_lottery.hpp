@@ -5,7 +5,8 @@
 // by pi_D(A) = 0 w.p. theta, 1 w.p. 1-theta, pi_D(B) = 0, pi_D(C) = 1 and 0
 // at D, Z, E. The proof's parameters: theta = 2 eps_h, delta = 1/2 (its
 // smaller root of eps_h = 2 (1-delta) delta theta), c~ = c + 1/2. D* is
-// pi*(A) = 1, pi*(C) = 1, pi*(E) = 0 from A (supported chunk (1, 1, 0, ..)).
+// pi*(A) = 1, pi*(C) = 1, pi*(E) = 0 from A (supported chunk (1, 1, 0, ..)),
+// and from E, where it arrives at s_{t+h} (so supp(P_D*(s_t)) is closed).
 //
 // Erratum (reports/errata/thm_lottery.md): in the figure the unlucky branch
 // of A --0--> ends in C, from which a closed-loop policy still takes C --1-->
@@ -81,7 +82,8 @@ Instance<S> thm_lottery(const LotteryParameters& p, const S& gamma, const S& eps
   optimal.name = "pi*";
   optimal.json_path = "data_star.components[0]";
   optimal.weight = one;
-  optimal.start[A] = one;
+  optimal.start[A] = half;
+  optimal.start[E] = half;
   optimal.optimal = true;
   MarkovBehaviour<S> pi_star;
   pi_star.steps.resize(1);

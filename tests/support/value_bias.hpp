@@ -73,9 +73,11 @@ bool chunk_support_contains(const Mdp<S>& mdp, const DataDistribution<S>& data, 
 template <class S>
 std::set<std::pair<int, int>> supported_pairs(const Mdp<S>& mdp, const DataDistribution<S>& data) {
   std::set<std::pair<int, int>> out;
-  for (int s : support_states(data))
-    for (const auto& [xa, p] : data_marginals(mdp, data, s, 1).state_action[0])
+  for (int s : support_states(data)) {
+    auto m = data_marginals(mdp, data, s, 1);
+    for (const auto& [xa, p] : m.state_action[0])
       if (p != S(0)) out.insert(xa);
+  }
   return out;
 }
 
