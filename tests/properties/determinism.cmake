@@ -1,0 +1,1 @@
+olc_test(test_determinism properties/test_determinism.cpp properties)
