@@ -6,7 +6,9 @@
 #include "mdp/validate.hpp"
 #include "properties/bounds.hpp"
 #include "properties/data_star.hpp"
+#include "properties/determinism.hpp"
 #include "properties/olc.hpp"
+#include "properties/suboptimality.hpp"
 #include "solvers/chunk_values.hpp"
 
 #include <functional>
@@ -85,6 +87,8 @@ template <class S> struct Analysis {
   OptimalChunkValues<S> v_star_ac;
   NStepFixedPoint<S> nstep;
   ExecutedValue<S> v_plus_n;
+  Determinism<S> determinism;
+  Suboptimality<S> suboptimality;  // delta_n, delta~_n of D for n = instance.n
   std::vector<TheoremRow<S>> theorems;
 };
 
@@ -144,6 +148,8 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
   a.state_support_gap = state_support_gap(mdp, instance.data, a.data_star.data);
   a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.max_chunks});
   a.v_tilde_ac = cloned_chunk_policy_value(mdp, a.data_star.data, h);
+  a.determinism = determinism(mdp);
+  a.suboptimality = data_suboptimality(mdp, instance.data, n, a.optimal.V, a.optimal.Q);
   a.nstep = nstep_fixed_point(mdp, instance.data, n);
   a.v_plus_n = closed_loop_value(mdp, a.nstep.best);
   if (options.chunks) {
@@ -190,7 +196,17 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
     detail::evaluate_row(row, star_support, gap_to_star(a.v_tilde_ac));
     a.theorems.push_back(row);
   }
-  {  // thm:ddyn-con needs epsilon-determinism (properties/determinism.hpp).
+  {  // thm:ddyn-con: a statement about eps_h itself, not about values (no rescaling).
+    TheoremRow<S> row{"thm:ddyn-con", "eps-deterministic T: D weakly eps_h-OLC for eps_h >= 3 (1 - (1-eps)^(h-1))"};
+    row.hypotheses_hold = true;
+    row.hypotheses = "T is " + to_text(a.determinism.eps) + "-deterministic" +
+                     (a.determinism.state >= 0 ? " (attained at " + mdp.state_names[a.determinism.state] + ", " +
+                                                     mdp.action_names[a.determinism.action] + ")"
+                                               : std::string());
+    row.bound = bounds::ddyn_con(h, a.determinism.eps) * factor(row.label);
+    detail::evaluate_row(row, {a.olc.weak_state}, [&](int) { return detail::point(a.olc.weak_eps); });
+    row.note = "actual = the weak eps_h of D";
+    a.theorems.push_back(row);
   }
   if (a.have_chunks) {
     const S eps = std::max(a.olc.strong_eps, a.olc_star.strong_eps);
@@ -215,6 +231,23 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       a.theorems.push_back(row);
     }
     {
+      TheoremRow<S> row{"thm:compare", "V+_ac - Vhat+_n >= delta_n / (1 - gamma^n) - (bound of thm:suboptact)"};
+      row.lower_bound = true;
+      auto gap = state_support_gap(mdp, instance.data, a.data_star.data);
+      row.hypotheses_hold = n > 1 && !gap;
+      row.hypotheses = "D strongly " + to_text(a.olc.strong_eps) + "-OLC and delta_n-sub-optimal with delta_n = " +
+                       to_text(a.suboptimality.delta) + " (n = " + std::to_string(n) + (n > 1 ? "" : ", but def:suboptdata needs n > 1") +
+                       "), supp(P_D(s_t)) " + (gap ? "does NOT contain supp(P_D*(s_t)): " + *gap : "contains supp(P_D*(s_t))");
+      row.bound = (range * bounds::compare(gamma, h, n, a.olc.strong_eps, in_units(a.suboptimality.delta))) * factor(row.label);
+      std::vector<int> in_scope;
+      for (int s : star_support)
+        if (a.nstep.V.count(s)) in_scope.push_back(s);
+      detail::evaluate_row(row, in_scope, [&](int s) {
+        return ValueRange<S>{a.v_plus_ac.lo[s] - a.nstep.V.at(s), a.v_plus_ac.hi[s] - a.nstep.V.at(s)};
+      });
+      a.theorems.push_back(row);
+    }
+    {
       TheoremRow<S> row{"corollary:vb (V*_ac)", "V* - V*_ac <= V* - V~_ac (the first inequality of corollary:vb)"};
       row.hypotheses_hold = !a.data_star_not_optimal;
       row.hypotheses = star_words;
@@ -232,8 +265,6 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       if (!first) a.theorems.push_back(row);
     }
   }
-  (void)in_units;
-  (void)n;
   return a;
 }
 
