@@ -1,0 +1,412 @@
+// Optimality variability (def:opt-var): for an event X, the spread
+//   max_{supp(P(. | X))} [R_{t:t+h} + gamma^h V*(s_{t+h})] - min_{supp(P(. | X))} [...]
+// over the SUPPORTED segments, not an expectation. thm:optvar uses it twice:
+//   local  theta^L: per component D_i, X = (s_t, a_t), (s_t, a_t) in supp(P_{D_i}(s_t, a_t));
+//   global theta^G: for the whole mixture D, X = (s_t, a_{t:t+h}), over supp(P_D(s_t, a_{t:t+h})).
+// The least theta for which the definition holds is the largest spread; each
+// comes with a witness (the event and the two segments attaining max and min).
+//
+// Segments are not listed one by one: a supported segment of a Markov
+// component is a path whose every step has pi_k(a | x) > 0 and T(y | x, a) > 0,
+// so the extremes over all of them are a forward dynamic programme over
+// (step, state) that keeps, per reached state, the best and the worst partial
+// return with the path attaining it (polynomial in S, A, h). Open-loop chunks
+// are rolled out through every T-possible path; explicit segments are taken as
+// they are. Global variability walks the supported chunks as a prefix tree
+// (like mdp/chunk_tree.hpp) carrying the same per-component frontiers.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "mdp/chunk_tree.hpp"
+#include "properties/olc.hpp"
+
+namespace olc {
+
+// One supported segment (s_t, a_t, ..., s_{t+h}) and its R_{t:t+h} + gamma^h V*(s_{t+h}).
+template <class S>
+struct SegmentPath {
+  std::vector<int> states;   // h + 1
+  std::vector<int> actions;  // h
+  S value{0};
+};
+
+template <class S>
+struct VariabilityWitness {
+  int component = -1;          // local: the component D_i; global: -1 (the mixture)
+  int start = -1;              // s_t
+  std::vector<int> condition;  // local: {a_t}; global: the chunk a_{t:t+h}
+  S spread{0};
+  SegmentPath<S> max_path, min_path;
+};
+
+template <class S>
+struct LocalVariability {
+  S theta{0};                     // max over components and (s_t, a_t): the least theta^L
+  VariabilityWitness<S> witness;  // attains theta (component -1 when no component has data)
+  std::vector<S> per_component;   // the least theta^L of each component alone
+  std::vector<VariabilityWitness<S>> per_component_witness;
+};
+
+template <class S>
+struct GlobalVariability {
+  S theta{0};  // the least theta^G
+  VariabilityWitness<S> witness;
+  std::uint64_t chunks = 0;  // supported (s_t, chunk) pairs visited
+};
+
+namespace detail {
+
+// The best and worst partial return of the paths reaching one state, with the paths.
+template <class S>
+struct Extremes {
+  SegmentPath<S> max, min;
+};
+
+template <class S>
+using Frontier = std::map<int, Extremes<S>>;
+
+template <class S>
+void offer(Frontier<S>& into, int state, const SegmentPath<S>& hi, const SegmentPath<S>& lo) {
+  auto it = into.find(state);
+  if (it == into.end()) {
+    into.emplace(state, Extremes<S>{hi, lo});
+    return;
+  }
+  if (hi.value > it->second.max.value) it->second.max = hi;
+  if (lo.value < it->second.min.value) it->second.min = lo;
+}
+
+template <class S>
+SegmentPath<S> extended(const SegmentPath<S>& p, int action, int next, const S& reward) {
+  SegmentPath<S> q = p;
+  q.actions.push_back(action);
+  q.states.push_back(next);
+  q.value += reward;
+  return q;
+}
+
+// One step of the dynamic programme: from every frontier state, the actions
+// `allowed(state)` says are supported (each with the paths it extends), then
+// every T-possible next state.
+template <class S, class Allowed>
+Frontier<S> step_frontier(const Mdp<S>& mdp, const Frontier<S>& frontier, const S& discount, Allowed&& allowed) {
+  Frontier<S> next;
+  for (const auto& [x, ext] : frontier)
+    for (int a : allowed(x)) {
+      const S r = discount * mdp.reward(x, a);
+      for (const auto& t : mdp.next(x, a)) {
+        if (t.probability == S(0)) continue;
+        offer(next, t.next, extended(ext.max, a, t.next, r), extended(ext.min, a, t.next, r));
+      }
+    }
+  return next;
+}
+
+template <class S>
+Frontier<S> start_frontier(int start) {
+  SegmentPath<S> p{{start}, {}, S(0)};
+  return {{start, Extremes<S>{p, p}}};
+}
+
+// Adds gamma^h V*(s_{t+h}) and returns the overall (max path, min path), or
+// nullopt on an empty frontier.
+template <class S>
+std::optional<Extremes<S>> close_frontier(const Frontier<S>& frontier, const S& gh, const std::vector<S>& V) {
+  std::optional<Extremes<S>> out;
+  for (const auto& [x, ext] : frontier) {
+    const S tail = gh * V[static_cast<std::size_t>(x)];
+    SegmentPath<S> hi = ext.max, lo = ext.min;
+    hi.value += tail;
+    lo.value += tail;
+    if (!out) {
+      out = Extremes<S>{hi, lo};
+      continue;
+    }
+    if (hi.value > out->max.value) out->max = hi;
+    if (lo.value < out->min.value) out->min = lo;
+  }
+  return out;
+}
+
+template <class S>
+void merge_extremes(std::optional<Extremes<S>>& into, const std::optional<Extremes<S>>& e) {
+  if (!e) return;
+  if (!into) {
+    into = e;
+    return;
+  }
+  if (e->max.value > into->max.value) into->max = e->max;
+  if (e->min.value < into->min.value) into->min = e->min;
+}
+
+template <class S>
+std::vector<int> supported_actions(const ActionDistribution<S>& row) {
+  std::vector<int> out;
+  for (const auto& [a, q] : row)
+    if (q != S(0)) out.push_back(a);
+  return out;
+}
+
+// A chunk (or its first h actions) rolled out through every T-possible path.
+template <class S>
+Frontier<S> rollout_frontier(const Mdp<S>& mdp, int start, const std::vector<int>& actions, int h) {
+  auto frontier = start_frontier<S>(start);
+  S discount(1);
+  for (int k = 0; k < h; ++k) {
+    const int a = actions[static_cast<std::size_t>(k)];
+    frontier = step_frontier(mdp, frontier, discount,
+                             [&](int x) { return mdp.available(x, a) ? std::vector<int>{a} : std::vector<int>{}; });
+    discount *= mdp.gamma;
+  }
+  return frontier;
+}
+
+template <class S>
+SegmentPath<S> segment_path(const Mdp<S>& mdp, const Segment<S>& seg, int h, const S& gh, const std::vector<S>& V) {
+  SegmentPath<S> p;
+  S discount(1);
+  for (int k = 0; k < h; ++k) {
+    p.states.push_back(seg.states[static_cast<std::size_t>(k)]);
+    p.actions.push_back(seg.actions[static_cast<std::size_t>(k)]);
+    p.value += discount * mdp.reward(seg.states[static_cast<std::size_t>(k)], seg.actions[static_cast<std::size_t>(k)]);
+    discount *= mdp.gamma;
+  }
+  p.states.push_back(seg.states[static_cast<std::size_t>(h)]);
+  p.value += gh * V[static_cast<std::size_t>(seg.states[static_cast<std::size_t>(h)])];
+  return p;
+}
+
+// Local variability of one component at one start state: per supported first
+// action a_t, the extremes over the component's supported segments.
+template <class S>
+std::map<int, Extremes<S>> local_extremes(const Mdp<S>& mdp, const Component<S>& c, int start, int h,
+                                          const std::vector<S>& V) {
+  std::map<int, Extremes<S>> out;
+  const S gh = power(mdp.gamma, h);
+  if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
+    const auto first = supported_actions(policy_at(mdp, c, *b, 0, start, start));
+    for (int a0 : first) {
+      auto frontier = start_frontier<S>(start);
+      S discount(1);
+      for (int k = 0; k < h; ++k) {
+        frontier = step_frontier(mdp, frontier, discount, [&](int x) {
+          if (k == 0) return std::vector<int>{a0};
+          return supported_actions(policy_at(mdp, c, *b, k, x, start));
+        });
+        discount *= mdp.gamma;
+      }
+      if (auto e = close_frontier(frontier, gh, V)) out.emplace(a0, *e);
+    }
+  } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+    std::map<int, std::optional<Extremes<S>>> by_first;
+    for (const auto& chunk : o->chunks_at[static_cast<std::size_t>(start)]) {
+      if (chunk.probability == S(0)) continue;
+      merge_extremes(by_first[chunk.actions[0]], close_frontier(rollout_frontier(mdp, start, chunk.actions, h), gh, V));
+    }
+    for (const auto& [a, e] : by_first)
+      if (e) out.emplace(a, *e);
+  } else {
+    const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+    for (int i : segments_from(e, start)) {
+      const auto& seg = e.segments[static_cast<std::size_t>(i)];
+      if (seg.weight == S(0)) continue;
+      auto p = segment_path(mdp, seg, h, gh, V);
+      std::optional<Extremes<S>> one = Extremes<S>{p, p};
+      auto it = out.find(seg.actions[0]);
+      if (it == out.end())
+        out.emplace(seg.actions[0], *one);
+      else {
+        std::optional<Extremes<S>> cur = it->second;
+        merge_extremes(cur, one);
+        it->second = *cur;
+      }
+    }
+  }
+  return out;
+}
+
+// What one component knows at a node of the chunk prefix tree.
+template <class S>
+struct VariabilityFrontier {
+  int component;
+  Frontier<S> paths;         // Markov and open-loop: the paths consistent with the prefix
+  std::vector<int> members;  // open-loop chunks / segments consistent with the prefix
+};
+
+template <class S>
+struct GlobalWalker {
+  const Mdp<S>& mdp;
+  const DataDistribution<S>& data;
+  const std::vector<S>& V;
+  int start, h;
+  S gh;
+  GlobalVariability<S>& result;
+
+  std::vector<int> next_actions(const std::vector<VariabilityFrontier<S>>& frontier, int k) const {
+    std::vector<char> seen(static_cast<std::size_t>(mdp.num_actions()), 0);
+    for (const auto& f : frontier) {
+      const auto& c = data.components[static_cast<std::size_t>(f.component)];
+      if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
+        for (const auto& [x, e] : f.paths)
+          for (int a : supported_actions(policy_at(mdp, c, *b, k, x, start))) seen[static_cast<std::size_t>(a)] = 1;
+      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+        for (int i : f.members)
+          seen[static_cast<std::size_t>(o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)]
+                                            .actions[static_cast<std::size_t>(k)])] = 1;
+      } else {
+        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+        for (int i : f.members)
+          seen[static_cast<std::size_t>(e.segments[static_cast<std::size_t>(i)].actions[static_cast<std::size_t>(k)])] =
+              1;
+      }
+    }
+    std::vector<int> out;
+    for (int a = 0; a < mdp.num_actions(); ++a)
+      if (seen[static_cast<std::size_t>(a)]) out.push_back(a);
+    return out;
+  }
+
+  std::vector<VariabilityFrontier<S>> extend(const std::vector<VariabilityFrontier<S>>& frontier, int k, int action,
+                                             const S& discount) const {
+    std::vector<VariabilityFrontier<S>> out;
+    for (const auto& f : frontier) {
+      const auto& c = data.components[static_cast<std::size_t>(f.component)];
+      VariabilityFrontier<S> g{f.component, {}, {}};
+      if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
+        g.paths = step_frontier(mdp, f.paths, discount, [&](int x) {
+          for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
+            if (a == action && q != S(0)) return std::vector<int>{a};
+          return std::vector<int>{};
+        });
+        if (g.paths.empty()) continue;
+      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+        for (int i : f.members)
+          if (o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)]
+                  .actions[static_cast<std::size_t>(k)] == action)
+            g.members.push_back(i);
+        if (g.members.empty()) continue;
+        // Blind execution: every T-possible path (P_{D°}(. | s_t, chunk) is the rollout).
+        g.paths = step_frontier(mdp, f.paths, discount, [&](int x) {
+          return mdp.available(x, action) ? std::vector<int>{action} : std::vector<int>{};
+        });
+      } else {
+        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+        for (int i : f.members)
+          if (e.segments[static_cast<std::size_t>(i)].actions[static_cast<std::size_t>(k)] == action)
+            g.members.push_back(i);
+        if (g.members.empty()) continue;
+      }
+      out.push_back(std::move(g));
+    }
+    return out;
+  }
+
+  std::vector<VariabilityFrontier<S>> root() const {
+    std::vector<VariabilityFrontier<S>> frontier;
+    for (const auto& [i, lambda] : mixture_given_start(data, start)) {
+      const auto& c = data.components[static_cast<std::size_t>(i)];
+      VariabilityFrontier<S> f{i, {}, {}};
+      if (std::holds_alternative<MarkovBehaviour<S>>(c.behaviour)) {
+        f.paths = start_frontier<S>(start);
+      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+        f.paths = start_frontier<S>(start);
+        const auto& chunks = o->chunks_at[static_cast<std::size_t>(start)];
+        for (std::size_t j = 0; j < chunks.size(); ++j)
+          if (chunks[j].probability != S(0)) f.members.push_back(static_cast<int>(j));
+      } else {
+        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+        for (int j : segments_from(e, start))
+          if (e.segments[static_cast<std::size_t>(j)].weight != S(0)) f.members.push_back(j);
+      }
+      frontier.push_back(std::move(f));
+    }
+    return frontier;
+  }
+
+  void leaf(const std::vector<VariabilityFrontier<S>>& frontier, const std::vector<int>& chunk) {
+    std::optional<Extremes<S>> all;
+    for (const auto& f : frontier) {
+      const auto& c = data.components[static_cast<std::size_t>(f.component)];
+      if (const auto* e = std::get_if<EmpiricalBehaviour<S>>(&c.behaviour)) {
+        for (int i : f.members) {
+          auto p = segment_path(mdp, e->segments[static_cast<std::size_t>(i)], h, gh, V);
+          merge_extremes(all, std::optional<Extremes<S>>(Extremes<S>{p, p}));
+        }
+      } else {
+        merge_extremes(all, close_frontier(f.paths, gh, V));
+      }
+    }
+    ++result.chunks;
+    if (!all) return;
+    const S spread = all->max.value - all->min.value;
+    if (result.witness.start < 0 || spread > result.theta) {
+      result.theta = spread;
+      result.witness = {-1, start, chunk, spread, all->max, all->min};
+    }
+  }
+
+  void walk(const std::vector<VariabilityFrontier<S>>& frontier, std::vector<int>& chunk, const S& discount) {
+    const int k = static_cast<int>(chunk.size());
+    if (k == h) {
+      leaf(frontier, chunk);
+      return;
+    }
+    for (int a : next_actions(frontier, k)) {
+      auto child = extend(frontier, k, a, discount);
+      if (child.empty()) continue;
+      chunk.push_back(a);
+      walk(child, chunk, discount * mdp.gamma);
+      chunk.pop_back();
+    }
+  }
+};
+
+}  // namespace detail
+
+// theta^L (condition 1 of thm:optvar) for every component of `data`.
+// V: V* per state (optimal_values(mdp).V).
+template <class S>
+LocalVariability<S> local_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
+                                      const std::vector<S>& V) {
+  LocalVariability<S> out;
+  for (std::size_t i = 0; i < data.components.size(); ++i) {
+    const auto& c = data.components[i];
+    S theta(0);
+    VariabilityWitness<S> witness;
+    for (const auto& [s, p] : c.start) {
+      if (c.weight * p == S(0)) continue;
+      for (const auto& [a, e] : detail::local_extremes(mdp, c, s, h, V)) {
+        const S spread = e.max.value - e.min.value;
+        if (witness.start < 0 || spread > theta) {
+          theta = spread;
+          witness = {static_cast<int>(i), s, {a}, spread, e.max, e.min};
+        }
+      }
+    }
+    out.per_component.push_back(theta);
+    out.per_component_witness.push_back(witness);
+    if (witness.start >= 0 && (out.witness.start < 0 || theta > out.theta)) out.theta = theta, out.witness = witness;
+  }
+  return out;
+}
+
+// theta^G (condition 2 of thm:optvar): the mixture conditioned on (s_t, a_{t:t+h}).
+// Enumerates the supported chunks; throws ChunkLimitError past max_chunks.
+template <class S>
+GlobalVariability<S> global_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
+                                        const std::vector<S>& V, std::uint64_t max_chunks = 1000000) {
+  check_chunk_limit(mdp, data, h, max_chunks);
+  GlobalVariability<S> out;
+  for (int s : support_states(data)) {
+    detail::GlobalWalker<S> walker{mdp, data, V, s, h, power(mdp.gamma, h), out};
+    std::vector<int> chunk;
+    walker.walk(walker.root(), chunk, S(1));
+  }
+  return out;
+}
+
+}  // namespace olc
