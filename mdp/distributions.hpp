@@ -6,7 +6,9 @@
 
 #include "mdp/data.hpp"
 
+#include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -252,24 +254,36 @@ SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Compo
   SegmentMarginals<S> m;
   m.state_action.resize(static_cast<std::size_t>(h));
   m.state.resize(static_cast<std::size_t>(h) + 1);
-  std::map<std::pair<int, int>, S> pair{{{start, start}, S(1)}};
+  // Hash maps keyed by (x << 32 | y): the pair sets are the hot loop at scale.
+  auto key = [](int x, int y) { return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y); };
+  std::unordered_map<std::uint64_t, S> pair{{key(start, start), S(1)}};
   m.state[0][start] = S(1);
   for (int k = 0; k < h; ++k) {
-    std::map<std::pair<int, int>, S> next;
+    std::unordered_map<std::uint64_t, S> next;
+    next.reserve(pair.size() * 8);
+    std::unordered_map<std::uint64_t, S> state_action;
     for (const auto& [xy, p] : pair) {
-      auto [x, y] = xy;
+      const int x = static_cast<int>(xy >> 32), y = static_cast<int>(xy & 0xffffffffu);
       for (const auto& [a, q] : detail::policy_at(mdp, c, b, k, x, start)) {
         S pq = p * q;
         if (pq == S(0)) continue;
         if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);
-        add_to(m.state_action[static_cast<std::size_t>(k)], std::pair{y, a}, pq);
-        for (const auto& tx : mdp.next(x, a))
-          for (const auto& ty : mdp.next(y, a))
-            add_to(next, std::pair{tx.next, ty.next}, pq * tx.probability * ty.probability);
+        state_action[key(y, a)] += pq;
+        if (k + 1 == h) {  // the last step needs only the law of y: no pairs
+          for (const auto& ty : mdp.next(y, a)) add_to(m.state[static_cast<std::size_t>(h)], ty.next, pq * ty.probability);
+          continue;
+        }
+        for (const auto& tx : mdp.next(x, a)) {
+          S px = pq * tx.probability;
+          for (const auto& ty : mdp.next(y, a)) next[key(tx.next, ty.next)] += px * ty.probability;
+        }
       }
     }
+    for (const auto& [ya, p] : state_action)
+      m.state_action[static_cast<std::size_t>(k)].emplace(std::pair{static_cast<int>(ya >> 32), static_cast<int>(ya & 0xffffffffu)}, p);
     pair = std::move(next);
-    for (const auto& [xy, p] : pair) add_to(m.state[static_cast<std::size_t>(k) + 1], xy.second, p);
+    if (k + 1 < h)
+      for (const auto& [xy, p] : pair) add_to(m.state[static_cast<std::size_t>(k) + 1], static_cast<int>(xy & 0xffffffffu), p);
   }
   return m;
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mdp/distributions.hpp"
+#include "mdp/parallel.hpp"
 
 #include <string>
 
@@ -13,11 +14,13 @@ namespace olc {
 template <class S> void check_support_closed(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
   auto starts = start_distribution(data);
   std::map<int, int> outside;  // reached state -> a start state that reaches it
-  for (const auto& [s, p] : starts) {
-    auto m = data_marginals(mdp, data, s, h);
-    for (const auto& [x, q] : m.state[static_cast<std::size_t>(h)])
-      if (q != S(0) && !starts.count(x)) outside.emplace(x, s);
-  }
+  const auto support = support_states(data);
+  auto reached = parallel_map<S>(support.size(), [&](std::size_t i) {
+    return data_marginals(mdp, data, support[i], h).state[static_cast<std::size_t>(h)];
+  });
+  for (std::size_t i = 0; i < support.size(); ++i)
+    for (const auto& [x, q] : reached[i])
+      if (q != S(0) && !starts.count(x)) outside.emplace(x, support[i]);
   if (outside.empty()) return;
   std::string list;
   for (const auto& [x, s] : outside)

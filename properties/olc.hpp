@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mdp/chunk_tree.hpp"
+#include "mdp/parallel.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -94,10 +95,16 @@ template <class S>
 OlcResult<S> open_loop_consistency(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, const OlcOptions& options = {}) {
   OlcResult<S> result;
   if (options.strong) check_chunk_limit(mdp, data, h, options.max_chunks);
-  for (int s : support_states(data)) {
+  const auto support = support_states(data);
+  auto per_state = parallel_map<S>(support.size(), [&](std::size_t i) {
     OlcAtState<S> at;
-    std::tie(at.weak_eps, at.weak_step) = weak_olc_at(mdp, data, s, h);
-    if (options.strong) strong_chunk_terms_at(mdp, data, s, h, at);
+    std::tie(at.weak_eps, at.weak_step) = weak_olc_at(mdp, data, support[i], h);
+    if (options.strong) strong_chunk_terms_at(mdp, data, support[i], h, at);
+    return at;
+  });
+  for (std::size_t i = 0; i < support.size(); ++i) {
+    const int s = support[i];
+    auto& at = per_state[i];
     if (result.weak_state < 0 || at.weak_eps > result.weak_eps) result.weak_eps = at.weak_eps, result.weak_state = s;
     if (options.strong && (result.strong_state < 0 || at.strong_eps > result.strong_eps))
       result.strong_eps = at.strong_eps, result.strong_state = s;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mdp/chunk_tree.hpp"
+#include "mdp/parallel.hpp"
 #include "properties/olc.hpp"
 #include "solvers/executed_value.hpp"
 
@@ -62,12 +63,13 @@ std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution
   SemiMdp<S> model;
   model.options.resize(static_cast<std::size_t>(mdp.num_states()));
   const S gh = power(mdp.gamma, h);
-  for (const auto& [s, p] : starts) {
-    auto m = data_marginals(mdp, data, s, h);
-    detail::require_inside(mdp, data, starts, s, m.state[static_cast<std::size_t>(h)], h, "Vhat_ac");
-    model.options[static_cast<std::size_t>(s)].push_back(
-        {detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])});
-  }
+  const auto support = support_states(data);
+  auto options = parallel_map<S>(support.size(), [&](std::size_t i) {
+    auto m = data_marginals(mdp, data, support[i], h);
+    detail::require_inside(mdp, data, starts, support[i], m.state[static_cast<std::size_t>(h)], h, "Vhat_ac");
+    return Option<S>{detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])};
+  });
+  for (std::size_t i = 0; i < support.size(); ++i) model.options[static_cast<std::size_t>(support[i])].push_back(options[i]);
   return detail::restrict_to(solve_semi_mdp(model, true).value, starts);
 }
 
@@ -77,11 +79,12 @@ template <class S>
 ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
   std::vector<std::vector<Option<S>>> covered(static_cast<std::size_t>(mdp.num_states()));
   const S gh = power(mdp.gamma, h);
-  for (int s : support_states(data)) {
-    auto m = open_loop_marginals(mdp, data, s, h);
-    covered[static_cast<std::size_t>(s)].push_back(
-        {detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])});
-  }
+  const auto support = support_states(data);
+  auto options = parallel_map<S>(support.size(), [&](std::size_t i) {
+    auto m = open_loop_marginals(mdp, data, support[i], h);
+    return Option<S>{detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])};
+  });
+  for (std::size_t i = 0; i < support.size(); ++i) covered[static_cast<std::size_t>(support[i])].push_back(options[i]);
   return executed_value(mdp, covered);
 }
 

@@ -1,0 +1,44 @@
+// Work over start states in parallel (design.md "Scale"): the per-state
+// computations are independent. Results keep their order; the first
+// exception (an InputError, say) is rethrown in the caller.
+#pragma once
+
+#include "mdp/scalar.hpp"
+
+#include <cstdlib>
+#include <future>
+#include <thread>
+#include <vector>
+
+namespace olc {
+
+// OLC_THREADS, else the machine's cores.
+inline unsigned worker_threads() {
+  if (const char* env = std::getenv("OLC_THREADS")) {
+    int n = std::atoi(env);
+    if (n >= 1) return static_cast<unsigned>(n);
+  }
+  unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : n;
+}
+
+// fn(i) for i in [0, n). MPFR runs sequentially: its default precision is
+// per-thread state.
+template <class S, class F> auto parallel_map(std::size_t n, F fn) -> std::vector<decltype(fn(std::size_t{}))> {
+  using R = decltype(fn(std::size_t{}));
+  std::vector<R> out(n);
+  unsigned threads = std::is_same_v<S, Mpfr> ? 1u : worker_threads();
+  if (threads <= 1 || n < 2) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = fn(i);
+    return out;
+  }
+  std::vector<std::future<void>> workers;
+  for (unsigned t = 0; t < threads; ++t)
+    workers.push_back(std::async(std::launch::async, [&, t] {
+      for (std::size_t i = t; i < n; i += threads) out[i] = fn(i);
+    }));
+  for (auto& w : workers) w.get();
+  return out;
+}
+
+}  // namespace olc
