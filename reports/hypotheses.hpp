@@ -1,6 +1,7 @@
-// What the bound sweeps need around the kernel: the random instance
-// families that meet a result's hypotheses by design, and small checks that
-// the hypotheses really hold, computed on the instance (never assumed).
+// What the sweeps need around the kernel: the random instance families that
+// meet a result's hypotheses by design (each hypothesis is then computed on
+// the instance by properties/, never assumed), and one support check that
+// properties/data_star.hpp does not have.
 #pragma once
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "mdp/chunk_tree.hpp"
 #include "mdp/random_instances.hpp"
+#include "properties/data_star.hpp"
 #include "solvers/optimal.hpp"
 
 namespace olc::reports {
@@ -67,38 +69,19 @@ inline DataDistribution<Rational> mix_with(const DataDistribution<Rational>& ran
   return d;
 }
 
-// "Collected by an optimal policy", computed: every action the data plays at
-// a state within the segment (P_D(s_{t+k} = x, a_{t+k} = a | s_t) > 0) attains V*(x).
-inline bool data_is_optimal(const Mdp<Rational>& mdp, const DataDistribution<Rational>& data, int length,
-                            const OptimalValues<Rational>& opt) {
-  for (int s : support_states(data)) {
-    auto m = data_marginals(mdp, data, s, length);
-    for (int k = 0; k < length; ++k)
-      for (const auto& [xa, p] : m.state_action[static_cast<std::size_t>(k)]) {
-        if (p == 0) continue;
-        const auto& greedy = opt.greedy[static_cast<std::size_t>(xa.first)];
-        if (std::find(greedy.begin(), greedy.end(), xa.second) == greedy.end()) return false;
-      }
-  }
-  return true;
-}
-
-// supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h})), computed on both chunk trees.
-inline bool chunk_support_contains(const Mdp<Rational>& mdp, const DataDistribution<Rational>& data,
-                                   const DataDistribution<Rational>& star, int h) {
-  auto supported = [&](const DataDistribution<Rational>& d) {
-    std::set<std::pair<int, std::vector<int>>> out;
-    for (int s : support_states(d))
-      for_each_supported_chunk(mdp, d, s, h, [&](const ChunkLeaf<Rational>& leaf) { out.insert({s, leaf.actions}); });
+// supp(P_D(s_t, a_t)) contains supp(P_D*(s_t, a_t)) (prop:comparetight).
+inline bool pair_support_contains(const Mdp<Rational>& mdp, const DataDistribution<Rational>& data,
+                                  const DataDistribution<Rational>& star) {
+  auto pairs = [&](const DataDistribution<Rational>& d) {
+    std::set<std::pair<int, int>> out;
+    for (int s : support_states(d)) {
+      auto first = data_marginals(mdp, d, s, 1);  // kept alive: the loop reads into it
+      for (const auto& [xa, p] : first.state_action[0])
+        if (p != 0) out.insert({s, xa.second});
+    }
     return out;
   };
-  auto big = supported(data), small = supported(star);
-  return std::includes(big.begin(), big.end(), small.begin(), small.end());
-}
-
-// supp(P_D(s_t)) contains supp(P_D*(s_t)).
-inline bool state_support_contains(const DataDistribution<Rational>& data, const DataDistribution<Rational>& star) {
-  auto big = support_states(data), small = support_states(star);
+  auto big = pairs(data), small = pairs(star);
   return std::includes(big.begin(), big.end(), small.begin(), small.end());
 }
 

@@ -37,6 +37,12 @@ inline void describe(const Instance<Rational>& instance, Cells& cells) {
   cells["gamma"] = instance.mdp.gamma;
 }
 
+// s in supp(P_D(s_t)): where the results' claims live.
+inline bool in_support(const DataDistribution<Rational>& data, int s) {
+  auto states = support_states(data);
+  return std::find(states.begin(), states.end(), s) != states.end();
+}
+
 inline std::string state_name(const Mdp<Rational>& mdp, int s) {
   return s < 0 ? std::string() : mdp.state_names[static_cast<std::size_t>(s)];
 }

@@ -1,5 +1,6 @@
 // Sweeps of the value-bias results: thm:bcvbias, thm:bcvbiastight,
-// corollary:vb (and corollary:vbtight once its construction lands).
+// corollary:vb, corollary:vbtight.
+#include "constructions/corollary_vbtight.hpp"
 #include "constructions/thm_bcvbiastight.hpp"
 #include "properties/bounds.hpp"
 #include "properties/olc.hpp"
@@ -140,7 +141,7 @@ Sweep corollary_vb() {
     describe(instance, c);
     auto opt = optimal_values(mdp);
     auto star = single(optimal_component(mdp, opt));
-    const bool optimal = data_is_optimal(mdp, star, h, opt);
+    const bool optimal = !not_optimal_witness(mdp, star, h, opt);
     auto olc = open_loop_consistency(mdp, star, h, {false});
     auto cloned = cloned_chunk_policy_value(mdp, star, h);
     auto best = optimal_chunk_value(mdp, h);
@@ -166,12 +167,67 @@ Sweep corollary_vb() {
   return s;
 }
 
+Sweep corollary_vbtight() {
+  Sweep s;
+  s.label = "corollary:vbtight";
+  s.title = "worst-case optimality gap of AC policies";
+  s.kind = Kind::tightness;
+  s.relation = Relation::equal;
+  s.statement =
+      "For h > 1, gamma in [0,1), eps_h in [0,1/2] the (3h-1)-state MDP of proof:vbtight has optimal data D* "
+      "(collected from X0) that is weakly eps_h-OLC (eps_h = delta/2) with "
+      "V*(X0) - V*_ac(X0) = gamma eps_h / ((1-gamma)(1-(1-eps_h) gamma^h)).";
+  s.actual_text = "V*(X0) - V*_ac(X0)";
+  s.bound_text = "gamma eps / ((1-gamma)(1-(1-eps) gamma^h)) at the computed eps";
+  s.parameters = {{"h", true, "critic chunk length", "2,3,4"},
+                  {"gamma", false, "discount", "1/2,9/10"},
+                  {"delta", false, "branch probability; eps_h = delta / 2", "0:1:1/10"}};
+  s.columns = {{"eps", ColumnType::rational, "weak eps_h-OLC of D*, computed"},
+               {"eps_is_stated", ColumnType::flag, "computed eps equals delta / 2", true},
+               {"optimal", ColumnType::flag, "D* plays only actions attaining V* (computed)", true},
+               {"v_star", ColumnType::rational, "V*(X0)"},
+               {"v_star_ac", ColumnType::rational, "V*_ac(X0), the best open-loop chunk policy over A^h"}};
+  s.x_axis = "eps";
+  s.x_parameter = "delta";
+  s.notes =
+      "Erratum (reports/errata/corollary_vbtight.md): an optimal policy plays 0 at every B_i with "
+      "probability 1 (the proof lists 1/2).";
+  s.check_point = [](const Point& p) {
+    std::string why = require(p.at("h") >= 2, "the corollary needs h > 1");
+    if (why.empty()) why = in_unit_interval(p, "gamma", false, true);
+    if (why.empty()) why = in_unit_interval(p, "delta", false, false);
+    return why;
+  };
+  s.evaluate = [](const Point& p) {
+    const int h = as_int(p.at("h"));
+    const Rational gamma = p.at("gamma"), delta = p.at("delta");
+    auto instance = constructions::corollary_vbtight<Rational>(h, gamma, delta);
+    const auto& mdp = instance.mdp;
+    auto opt = optimal_values(mdp);
+    auto olc = open_loop_consistency(mdp, instance.data, h, {false});
+    auto best = optimal_chunk_value(mdp, h);
+    const int x0 = 0;
+    Cells c;
+    c["eps"] = olc.weak_eps;
+    c["eps_is_stated"] = olc.weak_eps == delta / 2;
+    c["optimal"] = !not_optimal_witness(mdp, instance.data, h, opt);
+    c["v_star"] = opt.V[x0];
+    c["v_star_ac"] = best.V[x0];
+    c["bound"] = bounds::corollary_vb(gamma, h, olc.weak_eps);
+    c["actual"] = opt.V[x0] - best.V[x0];
+    c["in_scope"] = rewards_in_unit_interval(mdp) && in_support(instance.data, x0);
+    return c;
+  };
+  return s;
+}
+
 }  // namespace
 
 void add_bias_sweeps(std::vector<Sweep>& out) {
   out.push_back(bcvbias());
   out.push_back(bcvbiastight());
   out.push_back(corollary_vb());
+  out.push_back(corollary_vbtight());
 }
 
 }  // namespace olc::reports::detail

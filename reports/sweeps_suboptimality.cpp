@@ -1,10 +1,12 @@
-// Sweeps of the results on the learned AC policy under strong OLC:
-// thm:suboptact, thm:suboptdqc (and thm:compare, thm:lottery,
-// thm:suboptactight as their pieces land).
+// Sweeps of the results on the learned AC policy: thm:lottery,
+// thm:suboptact, thm:suboptactight, thm:compare, thm:suboptdqc.
 #include <random>
 
+#include "constructions/thm_lottery.hpp"
+#include "constructions/thm_suboptactight.hpp"
 #include "properties/bounds.hpp"
 #include "properties/olc.hpp"
+#include "properties/suboptimality.hpp"
 #include "reports/sweep_util.hpp"
 #include "solvers/chunk_values.hpp"
 
@@ -13,18 +15,21 @@ namespace olc::reports::detail {
 namespace {
 
 // D* = an optimal policy from every state; D = w* D* + (1 - w*) (the random
-// instance's data), w* drawn from {1, 3/4, 1/2, 1/4} by the seed, so that
-// supp(D) contains supp(D*) (which is then checked on the chunk trees).
+// instance's data), w* drawn from `weights` by the seed (w* > 0: supp(D)
+// contains supp(D*), which is then checked on the chunk trees).
 struct StrongFamily {
   Instance<Rational> instance;
   OptimalValues<Rational> opt;
   DataDistribution<Rational> star, data;
   Rational weight_star;
   Rational eps_data, eps_star;
-  bool optimal = false, covers = false;
+  bool optimal = false, covers = false, covers_states = false;
 };
 
-StrongFamily strong_family(std::uint64_t seed, const random::RandomInstanceOptions& o) {
+const std::vector<Rational> mixed_weights{Rational(1), Rational(3, 4), Rational(1, 2), Rational(1, 4)};
+
+StrongFamily strong_family(std::uint64_t seed, const random::RandomInstanceOptions& o,
+                           const std::vector<Rational>& weights = mixed_weights) {
   StrongFamily f;
   f.instance = random::random_instance(seed, o);
   const auto& mdp = f.instance.mdp;
@@ -32,13 +37,13 @@ StrongFamily strong_family(std::uint64_t seed, const random::RandomInstanceOptio
   f.opt = optimal_values(mdp);
   f.star = single(optimal_component(mdp, f.opt));
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 7);
-  const Rational weights[] = {Rational(1), Rational(3, 4), Rational(1, 2), Rational(1, 4)};
-  f.weight_star = weights[std::uniform_int_distribution<int>(0, 3)(rng)];
+  f.weight_star = weights[std::uniform_int_distribution<std::size_t>(0, weights.size() - 1)(rng)];
   f.data = mix_with(f.instance.data, f.star.components[0], f.weight_star);
   f.instance.data = f.data;
   f.instance.data_star = f.star;
-  f.optimal = data_is_optimal(mdp, f.star, h, f.opt);
-  f.covers = chunk_support_contains(mdp, f.data, f.star, h);
+  f.optimal = !not_optimal_witness(mdp, f.star, h, f.opt);
+  f.covers = !chunk_support_gap(mdp, f.data, f.star, h);
+  f.covers_states = !state_support_gap(mdp, f.data, f.star);
   f.eps_data = open_loop_consistency(mdp, f.data, h).strong_eps;
   f.eps_star = open_loop_consistency(mdp, f.star, h).strong_eps;
   return f;
@@ -141,10 +146,241 @@ Sweep suboptdqc() {
   return s;
 }
 
+Sweep lottery() {
+  Sweep s;
+  s.label = "thm:lottery";
+  s.title = "AC Q-learning under weak OLC only";
+  s.kind = Kind::tightness;
+  s.relation = Relation::equal;
+  s.statement =
+      "For h > 1, gamma in [0,1), c in [0,1/2), eps_h in (0,1/2) the lottery MDP of proof:lottery has a weakly "
+      "eps_h-OLC D and an optimal D* whose chunks D covers, with V*(A) - V+_ac(A) = V*_ac(A) - V+_ac(A) = "
+      "gamma c / (1-gamma).";
+  s.actual_text = "V*(A) - V+_ac(A)";
+  s.bound_text = "gamma c / (1-gamma)";
+  s.parameters = {{"h", true, "critic chunk length", "2,3"},
+                  {"gamma", false, "discount", "1/2,9/10"},
+                  {"eps", false, "weak eps_h of D (theta = 2 eps, delta = 1/2)", "1/10,2/5"},
+                  {"c", false, "the gap parameter", "0:2/5:1/10"}};
+  s.columns = {{"eps_weak", ColumnType::rational, "weak eps_h-OLC of D, computed"},
+               {"eps_is_stated", ColumnType::flag, "computed weak eps equals eps", true},
+               {"optimal", ColumnType::flag, "D* plays only actions attaining V* (computed)", true},
+               {"covers", ColumnType::flag, "supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h}))", true},
+               {"v_star", ColumnType::rational, "V*(A)"},
+               {"v_star_ac", ColumnType::rational, "V*_ac(A)"},
+               {"v_plus", ColumnType::rational, "V+_ac(A)"},
+               {"equal_gaps", ColumnType::flag, "V* - V+_ac = V*_ac - V+_ac at A", true}};
+  s.x_axis = "c";
+  s.notes =
+      "Erratum (reports/errata/thm_lottery.md): the unlucky branch of A's action 0 must end in a dead end "
+      "C' (the corrected construction), else V*(A) > V*_ac(A).";
+  s.check_point = [](const Point& p) {
+    std::string why = require(p.at("h") >= 2, "the proposition needs h > 1");
+    if (why.empty()) why = in_unit_interval(p, "gamma", false, true);
+    if (why.empty()) why = require(p.at("eps") > 0 && p.at("eps") < Rational(1, 2), "eps must lie in (0, 1/2)");
+    if (why.empty()) why = require(p.at("c") >= 0 && p.at("c") < Rational(1, 2), "c must lie in [0, 1/2)");
+    return why;
+  };
+  s.evaluate = [](const Point& p) {
+    const int h = as_int(p.at("h"));
+    const Rational gamma = p.at("gamma"), eps = p.at("eps"), cc = p.at("c");
+    auto instance = constructions::thm_lottery<Rational>({h, true}, gamma, eps, cc);
+    const auto& mdp = instance.mdp;
+    const auto& star = *instance.data_star;
+    const int a = 0;
+    auto opt = optimal_values(mdp);
+    auto olc = open_loop_consistency(mdp, instance.data, h, {false});
+    auto fp = chunked_fixed_point(mdp, instance.data, h);
+    auto plus = chunk_policy_value(mdp, fp.best);
+    auto best = optimal_chunk_value(mdp, h);
+    if (!plus.exact_at(a)) throw std::runtime_error("V+_ac(A) is an interval");
+    Cells c;
+    c["eps_weak"] = olc.weak_eps;
+    c["eps_is_stated"] = olc.weak_eps == eps;
+    c["optimal"] = !not_optimal_witness(mdp, star, h, opt);
+    c["covers"] = !chunk_support_gap(mdp, instance.data, star, h);
+    c["v_star"] = opt.V[a];
+    c["v_star_ac"] = best.V[a];
+    c["v_plus"] = plus.lo[a];
+    c["equal_gaps"] = opt.V[a] == best.V[a];
+    c["bound"] = bounds::lottery(gamma, cc);
+    c["actual"] = opt.V[a] - plus.lo[a];
+    c["in_scope"] = rewards_in_unit_interval(mdp) && in_support(star, a);
+    return c;
+  };
+  return s;
+}
+
+Sweep suboptactight() {
+  Sweep s;
+  s.label = "thm:suboptactight";
+  s.title = "worst case of AC Q-learning on off-policy data";
+  s.kind = Kind::tightness;
+  s.relation = Relation::equal;
+  s.has_target = true;
+  s.statement =
+      "For h > 1, gamma in (0,1), eps_h in (0,1/5), c1 in (0,eps_h/2), c2 in (0,2 eps_h gamma) the (2h+4)-state MDP "
+      "of proof:suboptactight has strongly eps_h-OLC D and D* (D covering D*'s chunks) with V*(X0) - V+_ac(X0) = "
+      "(2 eps gamma - c2)/((1-gamma)(1-(1-2eps) gamma^h)) + eps gamma/((1-gamma)(1-(1-eps-c1) gamma^h)).";
+  s.actual_text = "V*(X0) - V+_ac(X0)";
+  s.bound_text = "the closed form of thm:suboptactight at the computed eps";
+  s.target_text = "the closed form where the construction attains it (errata E4), else the attained value";
+  s.parameters = {{"h", true, "critic chunk length", "2,3"},
+                  {"gamma", false, "discount", "1/2,9/10"},
+                  {"eps", false, "strong eps_h of D and D*", "1/100,1/20,1/10,3/20,19/100"},
+                  {"c1_frac", false, "c1 / (eps/2), in (0,1)", "1/4"},
+                  {"c2_frac", false, "c2 / (2 eps gamma), in (0,1)", "1/2"},
+                  {"c4_frac", false, "(c4 - c1) / (eps - c1), in (0,1) (the proof's free c4)", "1/2"},
+                  {"varrho", false, "weight of the bottom branch data, in (0,1)", "1/2"}};
+  s.columns = {{"c1", ColumnType::rational, "c1"},
+               {"c2", ColumnType::rational, "c2"},
+               {"eps_D", ColumnType::rational, "strong eps_h-OLC of D, computed"},
+               {"eps_Dstar", ColumnType::rational, "strong eps_h-OLC of D*, computed"},
+               {"eps_is_stated", ColumnType::flag, "both computed strong eps equal eps", true},
+               {"optimal", ColumnType::flag, "D* plays only actions attaining V* (computed)", true},
+               {"covers", ColumnType::flag, "supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h}))", true},
+               {"attains", ColumnType::flag, "inside the range where the closed form is attained (errata E4)"}};
+  s.x_axis = "eps";
+  s.notes =
+      "Errata (reports/errata/thm_suboptactight.md): E1 the Y chain returns to X0; E2 the a = 1 rows of X1 and "
+      "X~1 swapped, D* mixes 1/2 at X1; E3 the mixing ratio vartheta = c1/((1-delta_Z)(eps+c1)); E4 one lap of "
+      "the Y chain loses delta (gamma - gamma^h)/(1-gamma): the chain's per-step deficit "
+      "d = delta gamma/(gamma - gamma^h) is a reward only while d <= 1 (column attains); beyond, d is clipped "
+      "to 1 and the attained value is ((1-eps-c1)(gamma-gamma^h)/(1-gamma) + eps gamma/(1-gamma)) / "
+      "(1-(1-eps-c1) gamma^h), below the closed form. c3 = eps/4 (used only by the as-written top branch).";
+  s.check_point = [](const Point& p) {
+    std::string why = require(p.at("h") >= 2, "the theorem needs h > 1");
+    if (why.empty()) why = in_unit_interval(p, "gamma", true, true);
+    if (why.empty()) why = require(p.at("eps") > 0 && p.at("eps") < Rational(1, 5), "eps must lie in (0, 1/5)");
+    for (const char* f : {"c1_frac", "c2_frac", "c4_frac", "varrho"})
+      if (why.empty()) why = in_unit_interval(p, f, true, true);
+    return why;
+  };
+  s.evaluate = [](const Point& p) {
+    const int h = as_int(p.at("h"));
+    const Rational one(1), gamma = p.at("gamma"), eps = p.at("eps");
+    const Rational c1 = p.at("c1_frac") * eps / 2, c2 = p.at("c2_frac") * 2 * eps * gamma;
+    const Rational c3 = eps / 4, c4 = c1 + p.at("c4_frac") * (eps - c1);
+    constructions::SuboptactTightParameters params;
+    params.h = h;
+    auto instance = constructions::thm_suboptactight<Rational>(params, gamma, eps, c1, c2, c3, c4, p.at("varrho"));
+    const auto& mdp = instance.mdp;
+    const auto& star = *instance.data_star;
+    const int x0 = 0;
+    auto opt = optimal_values(mdp);
+    const Rational eps_d = open_loop_consistency(mdp, instance.data, h).strong_eps;
+    const Rational eps_star = open_loop_consistency(mdp, star, h).strong_eps;
+    auto fp = chunked_fixed_point(mdp, instance.data, h);
+    auto plus = chunk_policy_value(mdp, fp.best);
+    if (!plus.exact_at(x0)) throw std::runtime_error("V+_ac(X0) is an interval");
+    const Rational e = std::max(eps_d, eps_star), closed = bounds::suboptactight(gamma, h, e, c1, c2);
+    // Errata E4: the closed form needs a Y-chain deficit d <= 1.
+    const bool attains = constructions::suboptactight_y_deficit(gamma, h, eps, c1, c2) <= 1;
+    const Rational lap = (gamma - power(gamma, h)) / (one - gamma);
+    const Rational attained =
+        ((one - eps - c1) * lap + eps * gamma / (one - gamma)) / (one - (one - eps - c1) * power(gamma, h));
+    Cells c;
+    c["c1"] = c1;
+    c["c2"] = c2;
+    c["eps_D"] = eps_d;
+    c["eps_Dstar"] = eps_star;
+    c["eps_is_stated"] = eps_d == eps && eps_star == eps;
+    c["optimal"] = !not_optimal_witness(mdp, star, h, opt);
+    c["covers"] = !chunk_support_gap(mdp, instance.data, star, h);
+    c["attains"] = attains;
+    c["bound"] = closed;
+    c["target"] = attains ? closed : attained;
+    c["actual"] = opt.V[x0] - plus.lo[x0];
+    c["in_scope"] = rewards_in_unit_interval(mdp);
+    return c;
+  };
+  return s;
+}
+
+Sweep compare() {
+  Sweep s;
+  s.label = "thm:compare";
+  s.title = "action chunking versus n-step returns";
+  s.kind = Kind::bound;
+  s.relation = Relation::lower;
+  s.statement =
+      "If D is strongly eps_h-OLC and delta_n-sub-optimal and supp(P_D(s_t)) contains supp(P_D*(s_t)), then for every "
+      "s_t in supp(P_D*(s_t)): V+_ac(s_t) - Vhat+_n(s_t) >= delta_n/(1-gamma^n) - eps_h gamma/(1-gamma) "
+      "[2/(1-(1-2eps_h) gamma^h) + 1/(1-(1-eps_h) gamma^h)].";
+  s.actual_text = "min_s V+_ac - Vhat+_n";
+  s.bound_text = "delta_n/(1-gamma^n) - (the bound of thm:suboptact)";
+  s.columns = instance_columns();
+  s.columns.push_back({"n", ColumnType::integer, "n-step backup length (= h)"});
+  s.columns.push_back({"weight_star", ColumnType::rational, "weight of D* in D (0: D is the random data alone)"});
+  s.columns.push_back({"eps_D", ColumnType::rational, "strong eps_h-OLC of D, computed (the eps of the bound)"});
+  s.columns.push_back({"eps_Dstar", ColumnType::rational, "strong eps_h-OLC of D*, computed (for reference)"});
+  s.columns.push_back(
+      {"delta_n", ColumnType::rational, "D is delta_n-sub-optimal: min over supp(P_D(s_t,a_t)) of the loss"});
+  s.columns.push_back({"optimal", ColumnType::flag, "D* plays only actions attaining V* (computed)"});
+  s.columns.push_back({"covers_states", ColumnType::flag, "supp(P_D(s_t)) contains supp(P_D*(s_t))"});
+  s.columns.push_back({"covers", ColumnType::flag, "D covers D*'s chunks (needed by the proof, via thm:suboptact)"});
+  s.columns.push_back({"bound_stated", ColumnType::rational, "the bound at eps_D (the statement's own eps)"});
+  s.columns.push_back({"stated_holds", ColumnType::flag, "actual >= bound_stated"});
+  s.columns.push_back({"state", ColumnType::text, "the state attaining actual"});
+  s.notes =
+      "Instances as for thm:suboptact, w* in {1, 1/2, 1/4, 0} (w* = 0: D shares D*'s start states only); "
+      "n = h; delta_n (properties/suboptimality.hpp) is computed on D. The proof goes through thm:suboptact, "
+      "so a row is in scope when D* is optimal and D covers D*'s chunks, and bound uses "
+      "eps = max(eps_D, eps_D*). Finding: with only the statement's own hypotheses (D strongly eps_D-OLC, "
+      "supp(P_D(s_t)) containing supp(P_D*(s_t))) the inequality fails: the rows with stated_holds = 0 "
+      "(e.g. seed 301: open-loop D with eps_D = 0 and delta_n > 0, yet V+_ac = Vhat+_n at s1) are "
+      "counterexamples to thm:compare as written.";
+  s.default_count = 30;
+  s.default_seed = 301;
+  s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
+    auto f = strong_family(seed, o, {Rational(1), Rational(1, 2), Rational(1, 4), Rational(0)});
+    const auto& mdp = f.instance.mdp;
+    const int h = f.instance.h, n = f.instance.n;
+    Cells c;
+    detail::describe(f.instance, c);
+    auto sub = data_suboptimality(mdp, f.data, n, f.opt.V, f.opt.Q);
+    auto fp = chunked_fixed_point(mdp, f.data, h);
+    auto plus = chunk_policy_value(mdp, fp.best);
+    auto nstep = nstep_fixed_point(mdp, f.data, n);
+    Rational worst(0);
+    int at = -1;
+    for (int st : support_states(f.star)) {
+      Rational d = plus.lo[static_cast<std::size_t>(st)] - nstep.V.at(st);
+      if (at < 0 || d < worst) worst = d, at = st;
+    }
+    c["n"] = static_cast<long long>(n);
+    c["weight_star"] = f.weight_star;
+    c["eps_D"] = f.eps_data;
+    c["eps_Dstar"] = f.eps_star;
+    c["delta_n"] = sub.delta;
+    c["optimal"] = f.optimal;
+    c["covers_states"] = f.covers_states;
+    c["covers"] = f.covers;
+    c["state"] = state_name(mdp, at);
+    // The proof goes through thm:suboptact: in scope, D* is optimal and strongly
+    // eps-OLC and D covers its chunks, eps = max(eps_D, eps_D*). With the
+    // statement's own hypotheses only (eps_D, state support), stated_holds.
+    const Rational stated = bounds::compare(mdp.gamma, h, n, f.eps_data, sub.delta);
+    c["bound_stated"] = stated;
+    c["stated_holds"] = worst >= stated;
+    if (f.covers_states && worst < stated)
+      c["note"] = std::string("violates the statement as written (its own hypotheses hold: D strongly eps_D-OLC, ") +
+                  "supp(P_D(s_t)) contains supp(P_D*(s_t)))";
+    c["bound"] = bounds::compare(mdp.gamma, h, n, std::max(f.eps_data, f.eps_star), sub.delta);
+    c["actual"] = worst;
+    c["in_scope"] = f.optimal && f.covers_states && f.covers && rewards_in_unit_interval(mdp);
+    return c;
+  };
+  return s;
+}
+
 }  // namespace
 
 void add_suboptimality_sweeps(std::vector<Sweep>& out) {
+  out.push_back(lottery());
   out.push_back(suboptact());
+  out.push_back(suboptactight());
+  out.push_back(compare());
   out.push_back(suboptdqc());
 }
 
