@@ -1,0 +1,159 @@
+// thm:suboptdqc: V*(s_t) - V-bullet(s_t) <= (bound of thm:suboptact)/(1-gamma)
+// for s_t in supp(P_D*(s_t)), under the hypotheses of thm:suboptact (computed:
+// eps = the larger strong eps of D and D*, D* optimal, chunk supports).
+// pi-bullet plays the first action of pi+_ac, and is defined on
+// supp(P_D(s_t)) only (F1, reports/errata/thm_suboptdqc.md): where closed-loop
+// execution from s_t leaves supp(P_D*(s_t)) the proof's recursion has no
+// hypothesis to stand on, and the worst continuation can break the bound (the
+// tightness construction does). The corrected statement adds: every state
+// closed-loop execution reaches from s_t is in supp(P_D*(s_t)); it is
+// asserted, and the instances outside it are counted.
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <iostream>
+
+#include "constructions/thm_suboptactight.hpp"
+#include "properties/bounds.hpp"
+#include "support/chunked_checks.hpp"
+#include "support/chunked_search.hpp"
+
+using namespace olc;
+using namespace olc::test::chunked;
+using R = Rational;
+
+namespace {
+
+struct Result {
+  bool in_scope = false;       // the hypotheses of thm:suboptact hold
+  int corrected = 0;           // states s_t whose closed-loop reach stays in supp(P_D*(s_t))
+  int outside = 0;             // states s_t whose reach leaves it
+  int outside_violations = 0;  // ... where the worst continuation breaks the bound
+  double ratio = 0;            // max over corrected s_t of (V* - V-bullet)/bound
+};
+
+// States closed-loop execution of pi-bullet can reach from s (uncovered ones
+// included, not expanded: any action is possible there).
+std::set<int> reach(const Mdp<R>& mdp, const std::map<int, std::vector<int>>& firsts, int s) {
+  std::set<int> seen{s};
+  std::deque<int> queue{s};
+  while (!queue.empty()) {
+    int x = queue.front();
+    queue.pop_front();
+    auto it = firsts.find(x);
+    if (it == firsts.end()) continue;
+    for (int a : it->second)
+      for (const auto& t : mdp.next(x, a))
+        if (seen.insert(t.next).second) queue.push_back(t.next);
+  }
+  return seen;
+}
+
+Result evaluate(const Instance<R>& instance, const DataDistribution<R>& star, const OptimalValues<R>& opt,
+                const std::string& what) {
+  Result out;
+  auto hyp = hypotheses(instance, star, opt);
+  if (!hyp.in_scope_suboptact()) return out;
+  out.in_scope = true;
+  const auto& mdp = instance.mdp;
+  auto fp = chunked_fixed_point(mdp, instance.data, instance.h);
+  auto firsts = first_actions(fp.best);
+  auto bullet = closed_loop_value(mdp, firsts);
+  const R bound = bounds::suboptdqc(mdp.gamma, instance.h, hyp.eps);
+  auto star_support = support_states(star);
+  std::set<int> covered(star_support.begin(), star_support.end());
+  for (int s : star_support) {
+    const R gap = opt.V[static_cast<std::size_t>(s)] - bullet.lo[static_cast<std::size_t>(s)];
+    auto r = reach(mdp, firsts, s);
+    if (std::includes(covered.begin(), covered.end(), r.begin(), r.end())) {
+      ++out.corrected;
+      EXPECT_LE(gap, bound) << what << " state " << mdp.state_names[static_cast<std::size_t>(s)];
+      if (bound > 0) out.ratio = std::max(out.ratio, to_double(gap / bound));
+    } else {
+      ++out.outside;
+      if (gap > bound) ++out.outside_violations;
+    }
+  }
+  return out;
+}
+
+Result evaluate(const SteeredInstance& x, const std::string& what) { return evaluate(x.instance, x.star, x.opt, what); }
+
+SteeredOptions options_for(std::uint64_t seed) {
+  SteeredOptions o;
+  o.full_support = seed % 4 != 0;
+  return o;
+}
+
+TEST(Suboptdqc, SteeredRandomInstances) {
+  int in_scope = 0, total = 0, corrected = 0, outside = 0, violations = 0;
+  double best = 0;
+  std::uint64_t best_seed = 0;
+  for (std::uint64_t seed = 1; in_scope < 1000 && total < 2000; ++seed) {
+    auto x = steered_instance(seed, options_for(seed));
+    ++total;
+    auto r = evaluate(x, "seed " + std::to_string(seed));
+    if (!r.in_scope) continue;
+    ++in_scope;
+    corrected += r.corrected;
+    outside += r.outside;
+    violations += r.outside_violations;
+    if (r.ratio > best) best = r.ratio, best_seed = seed;
+  }
+  std::cout << "[thm:suboptdqc] " << in_scope << " in scope of " << total << " (" << 100.0 * in_scope / total
+            << "%); states: " << corrected << " with closed-loop reach in supp(D*), " << outside << " outside ("
+            << violations << " break the bound for the worst continuation); largest (V* - V-bullet)/bound = " << best
+            << " (seed " << best_seed << ")\n";
+  EXPECT_GE(in_scope, 1000);
+}
+
+TEST(Suboptdqc, HillClimbOnRatio) {
+  // Start from the best of a quick scan.
+  std::vector<std::pair<double, std::uint64_t>> scan;
+  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+    auto r = evaluate(steered_instance(seed, options_for(1)), "scan");
+    if (r.in_scope) scan.push_back({r.ratio, seed});
+  }
+  std::sort(scan.rbegin(), scan.rend());
+  double best = 0;
+  for (std::size_t i = 0; i < 3 && i < scan.size(); ++i) {
+    auto [x, score] = hill_climb(
+        steered_instance(scan[i].second, options_for(1)),
+        [](const SteeredInstance& y) -> std::optional<double> {
+          auto r = evaluate(y, "hill climb");
+          if (!r.in_scope || r.corrected == 0) return std::nullopt;
+          return r.ratio;
+        },
+        80, i + 1);
+    best = std::max(best, score);
+  }
+  std::cout << "[thm:suboptdqc] hill-climbing: largest ratio " << best << "\n";
+}
+
+// On the tightness construction (whose closed-loop execution leaves the data
+// at Y1, Y~1) with perturbed internals: X0 is outside the corrected scope,
+// and the worst continuation there breaks the bound.
+TEST(Suboptdqc, ConstructionOutsideAndInsideTheCorrectedScope) {
+  std::mt19937_64 rng(11);
+  auto frac = [&](int lo, int hi, int den) { return R(std::uniform_int_distribution<int>(lo, hi)(rng), den); };
+  int outside = 0, violations = 0;
+  for (int i = 0; i < 60; ++i) {
+    constructions::SuboptactTightParameters p;
+    p.h = std::uniform_int_distribution<int>(2, 4)(rng);
+    const R gamma = frac(1, 19, 20), eps = frac(1, 19, 100);
+    const R c1 = eps / 2 * frac(1, 9, 10), c2 = 2 * eps * gamma * frac(1, 9, 10), c4 = c1 + (eps - c1) * frac(1, 9, 10);
+    constructions::SuboptactTightInternals<R> in;
+    if (i % 2) in.y_deficit = frac(0, 10, 10);
+    auto instance = constructions::thm_suboptactight<R>(p, gamma, eps, c1, c2, eps / 4, c4, R(1, 2), in);
+    auto opt = optimal_values(instance.mdp);
+    auto r = evaluate(instance, *instance.data_star, opt, "construction " + std::to_string(i));
+    ASSERT_TRUE(r.in_scope);
+    outside += r.outside;
+    violations += r.outside_violations;
+  }
+  std::cout << "[thm:suboptdqc] construction: " << outside << " states outside the corrected scope, " << violations
+            << " break the bound for the worst continuation\n";
+  EXPECT_GT(violations, 0);
+}
+
+}  // namespace
