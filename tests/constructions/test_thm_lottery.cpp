@@ -101,6 +101,26 @@ TEST(LotteryErratum, OpenLoopMassOnZ) {
   EXPECT_EQ(total_variation(open.state[2], data.state[2]), 2 * theta * delta * (1 - delta));
 }
 
+// The figure read with rewards on its arrows (r(B,0) = 1, r(C,1) = c~,
+// D: 1, E: c~, all else 0) reproduces the proof's Qhat+_ac table, where the
+// text's "rewards depend only on states (r(F) = 0, r(G) = c)" names states
+// that do not exist; pi+_ac(A) = (0, 0, ...) since c~ < 1.
+TEST(LotteryErratum, RewardsOnArrowsReproduceTheProofsQhat) {
+  for (int h : {2, 3, 5})
+    for (const auto& gamma : {Rational(1, 10), Rational(9, 10)}) {
+      const Rational eps(1, 4), c(1, 4), c_tilde = c + Rational(1, 2);
+      auto instance = constructions::thm_lottery<Rational>({h, false}, gamma, eps, c);
+      auto fp = chunked_fixed_point(instance.mdp, instance.data, h);
+      std::vector<int> zeros(h, 0), zero_one(h, 0), one_one(h, 0);
+      zero_one[1] = 1, one_one[0] = one_one[1] = 1;
+      EXPECT_EQ(fp.Q.at(A).size(), 3u);
+      EXPECT_EQ(fp.Q.at(A).at(zeros), gamma / (1 - gamma));
+      EXPECT_EQ(fp.Q.at(A).at(zero_one), c_tilde * gamma / (1 - gamma));
+      EXPECT_EQ(fp.Q.at(A).at(one_one), c_tilde * gamma / (1 - gamma));
+      EXPECT_EQ(fp.best.at(A), std::vector<std::vector<int>>{zeros});
+    }
+}
+
 TEST(LotteryExample, BundledJsonIsTheConstruction) {
   auto instance = constructions::thm_lottery<Rational>({3, true}, Rational(9, 10), Rational(1, 4), Rational(1, 4));
   auto back = read_instance_string(test::check_bundled_example("thm_lottery", instance));
