@@ -119,8 +119,7 @@ std::string tightness_script(const Sweep& sweep, const CsvTable& table, const st
     if (sweep.has_target) plot += block + " using 1:3 with lines dt 2" + colour + " notitle, ";
     plot += block + " using 1:4 with points pt 7 ps 0.9" + colour + " notitle, ";
   }
-  if (sweep.has_target)
-    plot += "NaN with lines dt 2 lc rgb 'black' title " + literal("target: " + sweep.target_text) + ", ";
+  if (sweep.has_target) plot += "NaN with lines dt 2 lc rgb 'black' title 'target (dashed)', ";
   plot += "NaN with points pt 7 lc rgb 'black' title 'actual (points)'\n";
   return terminals(base, data + body + plot);
 }

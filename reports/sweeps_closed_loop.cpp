@@ -1,13 +1,16 @@
-// Sweeps of the closed-loop and appendix results: thm:ddyn-con and
-// prop:comparetight (thm:optvar, thm:optvartight and thm:ssf-bound join once
-// their constructions and properties land).
+// Sweeps of the closed-loop and appendix results: thm:optvar,
+// thm:optvartight, thm:ddyn-con, prop:comparetight, thm:ssf-bound.
 #include <random>
 
 #include "constructions/prop_comparetight.hpp"
+#include "constructions/thm_optvartight.hpp"
 #include "properties/bounds.hpp"
 #include "properties/determinism.hpp"
 #include "properties/olc.hpp"
+#include "properties/open_loop_mix.hpp"
+#include "properties/shortcuts.hpp"
 #include "properties/suboptimality.hpp"
+#include "properties/variability.hpp"
 #include "reports/sweep_util.hpp"
 #include "solvers/chunk_values.hpp"
 
@@ -141,11 +144,252 @@ Sweep comparetight() {
   return s;
 }
 
+// (thL + thG) / ((1-gamma)(1-gamma^h)): what holds of thm:optvar (the proof's
+// min(thL, thG) step is reversed; reports/errata/thm_optvar.md).
+Rational optvar_corrected(const Rational& gamma, int h, const Rational& thL, const Rational& thG) {
+  return (thL + thG) / ((1 - gamma) * (1 - power(gamma, h)));
+}
+
+Sweep optvar() {
+  Sweep s;
+  s.label = "thm:optvar";
+  s.title = "closed-loop AC policy under bounded optimality variability";
+  s.kind = Kind::bound;
+  s.relation = Relation::upper;
+  s.statement =
+      "If D is a mixture of D* (collected by an optimal policy) and components D_i, every component with local "
+      "optimality variability <= theta^L given (s_t, a_t), and D with global variability <= theta^G given "
+      "(s_t, a_{t:t+h}), then for every s_t in supp(P_D*(s_t)): V*(s_t) - V-bullet(s_t) <= theta^L/(1-gamma) + "
+      "(theta^G + gamma^h min(theta^L, theta^G))/((1-gamma)(1-gamma^h)).";
+  s.actual_text = "max_s V* - V-bullet";
+  s.bound_text = "thL/(1-gamma) + (thG + gamma^h min(thL, thG))/((1-gamma)(1-gamma^h))";
+  s.columns = instance_columns();
+  s.columns.push_back({"weight_star", ColumnType::rational, "weight of D* in D"});
+  s.columns.push_back({"theta_L", ColumnType::rational, "local variability: max over components, computed"});
+  s.columns.push_back({"theta_G", ColumnType::rational, "global variability of D, computed"});
+  s.columns.push_back({"optimal", ColumnType::flag, "D* (the components flagged optimal) attains V* (computed)"});
+  s.columns.push_back(
+      {"corrected", ColumnType::rational, "(thL + thG)/((1-gamma)(1-gamma^h)), the reading that holds"});
+  s.columns.push_back({"corrected_holds", ColumnType::flag, "actual <= corrected"});
+  s.columns.push_back({"state", ColumnType::text, "the state attaining actual"});
+  s.notes =
+      "D = w* D* + (1-w*) (random data), w* in {3/4, 1/2, 1/4} by seed, D* a stationary optimal policy "
+      "started from every state (so the coverage that the proof uses, reports/errata/thm_optvar.md, holds: "
+      "supp(P_D*(s_t)) is every state). theta^L and theta^G by properties/variability.hpp. The errata record "
+      "instances where the stated bound fails (uncovered D*, or thL > thG/(1-gamma^h)); the column "
+      "corrected is the bound that holds.";
+  s.default_count = 30;
+  s.default_seed = 501;
+  s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
+    auto instance = random::random_instance(seed, o);
+    const auto& mdp = instance.mdp;
+    const int h = instance.h;
+    auto opt = optimal_values(mdp);
+    std::mt19937_64 rng(seed * 0x2545F4914F6CDD1Dull + 5);
+    const Rational weights[] = {Rational(3, 4), Rational(1, 2), Rational(1, 4)};
+    const Rational w = weights[std::uniform_int_distribution<int>(0, 2)(rng)];
+    auto star = single(optimal_component(mdp, opt));
+    instance.data = mix_with(instance.data, star.components[0], w);
+    Cells c;
+    describe(instance, c);
+    auto local = local_variability(mdp, instance.data, h, opt.V);
+    auto global = global_variability(mdp, instance.data, h, opt.V);
+    auto fp = chunked_fixed_point(mdp, instance.data, h);
+    auto bullet = closed_loop_value(mdp, first_actions(fp.best));
+    Gap gap = worst_gap(opt.V, bullet, support_states(star));
+    const Rational corrected = optvar_corrected(mdp.gamma, h, local.theta, global.theta);
+    const bool optimal = !not_optimal_witness(mdp, star, h, opt);
+    c["weight_star"] = w;
+    c["theta_L"] = local.theta;
+    c["theta_G"] = global.theta;
+    c["optimal"] = optimal;
+    c["corrected"] = corrected;
+    c["corrected_holds"] = gap.value <= corrected;
+    c["state"] = state_name(mdp, gap.state);
+    c["bound"] = bounds::optvar(mdp.gamma, h, local.theta, global.theta);
+    c["actual"] = gap.value;
+    c["in_scope"] = optimal && support_states(star).size() == static_cast<std::size_t>(mdp.num_states()) &&
+                    rewards_in_unit_interval(mdp);
+    c["note"] = interval_note(gap);
+    return c;
+  };
+  return s;
+}
+
+Sweep optvartight() {
+  Sweep s;
+  s.label = "thm:optvartight";
+  s.title = "worst case of the closed-loop AC policy under bounded variability";
+  s.kind = Kind::tightness;
+  s.relation = Relation::equal;
+  s.has_target = true;
+  s.statement =
+      "For h > 1, gamma in (0,1), theta^G, theta^L in (0, (gamma-gamma^h)/(4(1-gamma))], c in "
+      "[0, (gamma-gamma^h)/(4(1-gamma^h))), sigma in (0, min(theta^G, theta^L)/(1-gamma)) the castle + flower MDP "
+      "meets the hypotheses of thm:optvar with V*(X) - V-bullet(X) = (the bound of thm:optvar) - sigma and "
+      "V*(X) - V+_ac(X) >= c/(1-gamma).";
+  s.actual_text = "V*(X) - V-bullet(X)";
+  s.bound_text = "the bound of thm:optvar at the computed theta^L, theta^G";
+  s.target_text = "bound - sigma";
+  s.parameters = {{"h", true, "critic chunk length", "2,3"},
+                  {"gamma", false, "discount", "1/2,4/5"},
+                  {"thL_frac", false, "theta^L / ((gamma-gamma^h)/(4(1-gamma)))", "1/16,1/8,1/4,1/2"},
+                  {"thG_frac", false, "theta^G / ((gamma-gamma^h)/(4(1-gamma)))", "1/16,1/4"},
+                  {"c_frac", false, "c / ((gamma-gamma^h)/(4(1-gamma^h)))", "1/2"},
+                  {"sigma_frac", false, "sigma / (min(theta^G, theta^L)/(1-gamma))", "1/10"}};
+  s.columns = {{"theta_L", ColumnType::rational, "local variability of D, computed"},
+               {"theta_G", ColumnType::rational, "global variability of D, computed"},
+               {"thetas_are_stated", ColumnType::flag, "computed theta^L, theta^G equal the parameters", true},
+               {"optimal", ColumnType::flag, "D* attains V* (computed)", true},
+               {"sigma", ColumnType::rational, "sigma"},
+               {"ac_gap", ColumnType::rational, "V*(X) - V+_ac(X)"},
+               {"ac_gap_holds", ColumnType::flag, "V*(X) - V+_ac(X) >= c/(1-gamma)", true}};
+  s.x_axis = "theta_L";
+  s.x_parameter = "thL_frac";
+  s.notes =
+      "Readings (reports/errata/thm_optvartight.md): the mixture alpha[(1-varsigma) D* + varsigma D-diamond] + "
+      "(1-alpha) D-triangle, D-diamond optimal at step 0, varsigma near 1, the lucky branch's O(delta2) shifts "
+      "absorbed by c2, c3, c4, the flower exits with action 3; the default grid keeps every reward in [0, 1].";
+  s.check_point = [](const Point& p) {
+    std::string why = require(p.at("h") >= 2, "the theorem needs h > 1");
+    if (why.empty()) why = in_unit_interval(p, "gamma", true, true);
+    for (const char* f : {"thL_frac", "thG_frac"})
+      if (why.empty()) why = require(p.at(f) > 0 && p.at(f) <= 1, std::string(f) + " must lie in (0, 1]");
+    if (why.empty()) why = require(p.at("c_frac") >= 0 && p.at("c_frac") < 1, "c_frac must lie in [0, 1)");
+    if (why.empty()) why = in_unit_interval(p, "sigma_frac", true, true);
+    return why;
+  };
+  s.evaluate = [](const Point& p) {
+    constructions::OptvarTightParameters<Rational> q;
+    q.h = as_int(p.at("h"));
+    q.gamma = p.at("gamma");
+    const Rational g = q.gamma, G = power(g, q.h), top = (g - G) / (4 * (1 - g));
+    q.theta_local = p.at("thL_frac") * top;
+    q.theta_global = p.at("thG_frac") * top;
+    q.c = p.at("c_frac") * (g - G) / (4 * (1 - G));
+    q.sigma = p.at("sigma_frac") * std::min(q.theta_local, q.theta_global) / (1 - g);
+    auto instance = constructions::thm_optvartight(q);
+    const auto& mdp = instance.mdp;
+    const int h = q.h, x = 0;
+    DataDistribution<Rational> star;
+    for (const auto& comp : instance.data.components)
+      if (comp.optimal) star.components.push_back(comp), star.components.back().weight = 1;
+    auto opt = optimal_values(mdp);
+    auto local = local_variability(mdp, instance.data, h, opt.V);
+    auto global = global_variability(mdp, instance.data, h, opt.V);
+    auto fp = chunked_fixed_point(mdp, instance.data, h);
+    auto bullet = closed_loop_value(mdp, first_actions(fp.best));
+    auto plus = chunk_policy_value(mdp, fp.best);
+    if (!bullet.exact_at(x) || !plus.exact_at(x)) throw std::runtime_error("V-bullet(X) or V+_ac(X) is an interval");
+    const Rational bound = bounds::optvar(g, h, local.theta, global.theta);
+    Cells c;
+    c["theta_L"] = local.theta;
+    c["theta_G"] = global.theta;
+    c["thetas_are_stated"] = local.theta == q.theta_local && global.theta == q.theta_global;
+    c["optimal"] = star.components.size() == 1 && !not_optimal_witness(mdp, star, h, opt);
+    c["sigma"] = q.sigma;
+    c["ac_gap"] = opt.V[x] - plus.lo[x];
+    c["ac_gap_holds"] = opt.V[x] - plus.lo[x] >= q.c / (1 - g);
+    c["bound"] = bound;
+    c["target"] = bound - q.sigma;
+    c["actual"] = opt.V[x] - bullet.lo[x];
+    c["in_scope"] = rewards_in_unit_interval(mdp) && in_support(star, x);
+    return c;
+  };
+  return s;
+}
+
+// D = beta D* + (1 - beta) D°: D* a stationary optimal policy, D° open-loop
+// chunks (1 to 3 per state, uniform), both from every state; beta by seed.
+Sweep ssf_bound() {
+  Sweep s;
+  s.label = "thm:ssf-bound";
+  s.title = "closed-loop execution without stochastic shortcuts";
+  s.kind = Kind::bound;
+  s.relation = Relation::upper;
+  s.statement =
+      "If D is alpha-open-loop mixed and M is free of theta_h-stochastic shortcuts, then for every s_t in "
+      "supp(P_D*(s_t)): V*(s_t) - V-bullet(s_t) <= alpha/((1-gamma)^2 (1-gamma^h (1-alpha))) + "
+      "theta_h gamma^h/((1-gamma)(1-gamma^h)).";
+  s.actual_text = "max_s V* - V-bullet";
+  s.bound_text = "alpha/((1-gamma)^2 (1-gamma^h(1-alpha))) + theta gamma^h/((1-gamma)(1-gamma^h))";
+  s.columns = instance_columns();
+  s.columns.push_back({"beta", ColumnType::rational, "weight of D* in D"});
+  s.columns.push_back({"alpha", ColumnType::rational, "least alpha of the open-loop data mix, computed"});
+  s.columns.push_back(
+      {"theta", ColumnType::rational, "least theta_h free of stochastic shortcuts (discounted), computed"});
+  s.columns.push_back({"optimal", ColumnType::flag, "D* attains V* (computed)"});
+  s.columns.push_back({"open_loop_olc", ColumnType::flag, "D° is strongly OLC (eps 0, computed)"});
+  s.columns.push_back({"state", ColumnType::text, "the state attaining actual"});
+  s.notes =
+      "D = beta D* + (1-beta) D°, beta in {1/2, 3/4, 9/10} by seed; D* a stationary optimal policy and D° "
+      "open-loop chunks, both from every state. alpha by properties/open_loop_mix.hpp, theta by "
+      "properties/shortcuts.hpp in the discounted form the proof of lemma:ss-bound uses "
+      "(reports/errata/def_ss.md).";
+  s.default_count = 30;
+  s.default_seed = 601;
+  s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
+    auto instance = random::random_instance(seed, o);
+    const auto& mdp = instance.mdp;
+    const int h = instance.h, S = mdp.num_states(), A = mdp.num_actions();
+    auto opt = optimal_values(mdp);
+    std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 13);
+    auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+    const Rational betas[] = {Rational(1, 2), Rational(3, 4), Rational(9, 10)};
+    const Rational beta = betas[uniform(0, 2)];
+    Component<Rational> open;
+    open.name = "D° (open-loop chunks)";
+    open.open_loop = true;
+    open.weight = 1 - beta;
+    OpenLoopBehaviour<Rational> chunks;
+    chunks.chunks_at.resize(static_cast<std::size_t>(S));
+    for (int st = 0; st < S; ++st) {
+      open.start[st] = Rational(1, S);
+      const int count = uniform(1, 3);
+      for (int j = 0; j < count; ++j) {
+        std::vector<int> chunk;
+        for (int k = 0; k < instance.segment_length(); ++k) chunk.push_back(uniform(0, A - 1));
+        chunks.chunks_at[static_cast<std::size_t>(st)].push_back({chunk, Rational(1, count)});
+      }
+    }
+    open.behaviour = std::move(chunks);
+    auto star = optimal_component(mdp, opt);
+    star.weight = beta;
+    instance.data.components = {star, open};
+    for (std::size_t i = 0; i < instance.data.components.size(); ++i)
+      instance.data.components[i].json_path = "data.components[" + std::to_string(i) + "]";
+    Cells c;
+    describe(instance, c);
+    auto mix = open_loop_mix(mdp, instance.data, h);
+    const Rational theta = stochastic_shortcuts(mdp, h, opt.V, true).theta;
+    const bool optimal = mix.decomposable && !not_optimal_witness(mdp, mix.star, h, opt);
+    const bool open_olc = mix.decomposable && open_loop_consistency(mdp, mix.open_loop, h).strong_eps == 0;
+    auto fp = chunked_fixed_point(mdp, instance.data, h);
+    auto bullet = closed_loop_value(mdp, first_actions(fp.best));
+    Gap gap = worst_gap(opt.V, bullet, support_states(mix.star));
+    c["beta"] = beta;
+    c["alpha"] = mix.alpha;
+    c["theta"] = theta;
+    c["optimal"] = optimal;
+    c["open_loop_olc"] = open_olc;
+    c["state"] = state_name(mdp, gap.state);
+    c["bound"] = bounds::ssf_bound(mdp.gamma, h, mix.alpha, theta);
+    c["actual"] = gap.value;
+    c["in_scope"] = optimal && open_olc && mix.beta_constant && rewards_in_unit_interval(mdp);
+    c["note"] = interval_note(gap);
+    return c;
+  };
+  return s;
+}
+
 }  // namespace
 
 void add_closed_loop_sweeps(std::vector<Sweep>& out) {
+  out.push_back(optvar());
+  out.push_back(optvartight());
   out.push_back(ddyn_con());
   out.push_back(comparetight());
+  out.push_back(ssf_bound());
 }
 
 }  // namespace olc::reports::detail
