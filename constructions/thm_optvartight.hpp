@@ -58,7 +58,9 @@ struct OptvarTightInternals {
   S gamma;
   S delta, delta2, c1, c2, c3, c4, varsigma, alpha, base;
   int exit_action = 3;
-  bool star_covers_c = false;  // D* also starts at C~ (playing 2), so pi-bullet never leaves supp(P_D*(s_t))
+  // D* starts at every state (X~, C~, D~ playing 2, optimal there): the
+  // coverage the proof of thm:optvar needs (reports/errata/thm_optvar.md).
+  bool star_everywhere = false;
 };
 
 // Closed forms for the internals (derivation in reports/errata/thm_optvartight.md),
@@ -107,6 +109,38 @@ OptvarTightInternals<S> optvartight_internals(const OptvarTightParameters<S>& p)
     if (fits(raised)) in.base = raised;
   }
   in.exit_action = 3;
+  return in;
+}
+
+// The same MDP with D* at every state (star_everywhere) and the local
+// variability theta_L of D* at (X~, 2) (c4 = 2(1-gamma) thL / gamma); c2 as
+// large as pi+_ac still prefers the lucky chunk at X. Then every hypothesis
+// of thm:optvar holds, supp(P_D*(s_t)) is every state, and
+//   V*(X) - V-bullet(X) -> thL (1 + gamma^h) + thG/(1-gamma^h), over (1 - gamma),
+// which exceeds the stated bound when thL > thG/(1-gamma^h)
+// (reports/errata/thm_optvar.md). delta2 and the slack Delta~ are inputs.
+template <class S>
+OptvarTightInternals<S> optvar_covered_counterexample(int h, const S& gamma, const S& theta_local,
+                                                      const S& theta_global, const S& slack, const S& delta2) {
+  const S one(1), two(2), half(1, 2);
+  const S G = power(gamma, h), W = gamma - G;
+  OptvarTightInternals<S> in;
+  in.h = h;
+  in.gamma = gamma;
+  in.delta = half;
+  in.delta2 = delta2;
+  in.c1 = (one - gamma) * theta_global / W;
+  in.c4 = two * (one - gamma) * theta_local / gamma;
+  const S e = gamma * delta2 * in.c4 / (two * (one - gamma));
+  in.c3 = two * (one - gamma) * (theta_local - G * e) / W;
+  // Vhat+(X~) = A + thL (D*'s own lucky chunk (2, ..., 2) at X~); pi+_ac
+  // prefers the flower at X while c2/2 < thL (1 + G) - G e + varsigma thG/(1-G).
+  in.c2 = two * (theta_local * (one + G) - G * e + theta_global / (one - G) - slack);
+  in.varsigma = one - slack * (one - G) / (two * theta_global);
+  in.alpha = half;
+  in.base = half;
+  in.exit_action = 3;
+  in.star_everywhere = true;
   return in;
 }
 
@@ -174,11 +208,12 @@ Instance<S> thm_optvartight(const OptvarTightInternals<S>& in) {
     for (int s : starts) c.start[s] = one / S(static_cast<int>(starts.size()));
     return c;
   };
-  Component<S> star = in.star_covers_c ? component("D* (optimal)", in.alpha * (one - in.varsigma), {X, Y, C})
-                                       : component("D* (optimal)", in.alpha * (one - in.varsigma), {X, Y});
+  Component<S> star = in.star_everywhere ? component("D* (optimal)", in.alpha * (one - in.varsigma), {X, Y, C, D, XT})
+                                         : component("D* (optimal)", in.alpha * (one - in.varsigma), {X, Y});
   star.optimal = true;
   MarkovBehaviour<S> pi_star;
-  pi_star.steps.push_back(in.star_covers_c ? step({{X, 0}, {Y, 1}, {C, 2}}) : step({{X, 0}, {Y, 1}}));
+  pi_star.steps.push_back(in.star_everywhere ? step({{X, 0}, {Y, 1}, {C, 2}, {D, 2}, {XT, 2}})
+                                             : step({{X, 0}, {Y, 1}}));
   star.behaviour = std::move(pi_star);
   instance.data.components.push_back(std::move(star));
 

@@ -62,9 +62,11 @@ inline std::optional<int> star_coverage_gap(const Mdp<Rational>& mdp, const Data
       if (it != bullet.end() && std::find(it->second.begin(), it->second.end(), a) == it->second.end()) continue;
       for (const auto& t : mdp.next(s, a)) next.push_back(t.next);
     }
-    if (data_starts.count(s))
-      for (const auto& [x, q] : data_marginals(mdp, data, s, h).state[static_cast<std::size_t>(h)])
+    if (data_starts.count(s)) {
+      const auto marginals = data_marginals(mdp, data, s, h);
+      for (const auto& [x, q] : marginals.state[static_cast<std::size_t>(h)])
         if (q != 0) next.push_back(x);
+    }
     for (int x : next)
       if (seen.insert(x).second) queue.push_back(x);
   }
