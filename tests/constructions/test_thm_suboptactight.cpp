@@ -42,6 +42,7 @@ R one_minus_b_gh(const R& b, const R& gamma, int h) { return R(1) - b * power(ga
 // What one cell shows; the grid test asserts on it.
 struct Outcome {
   bool in_range = false;
+  bool impossible = false;  // F2: the closed form exceeds 1/(1-gamma)
 };
 
 // Asserts every hypothesis and intermediate claim at one cell; returns whether
@@ -119,6 +120,8 @@ Outcome check_cell(const Cell& c, bool deficit_at_x0) {
   const R capacity = (one - e - c.c1) * lap + (deficit_at_x0 ? one : R(0));
   Outcome out;
   out.in_range = needed <= capacity;
+  out.impossible = closed > H;
+  if (out.impossible) EXPECT_FALSE(out.in_range);
   if (out.in_range) {
     EXPECT_EQ(opt.V[X0] - fp.V.at(X0), (2 * e * g - c.c2) / ((one - g) * one_minus_b_gh(one - 2 * e, g, h)))
         << "V* - Vhat+_ac";
@@ -161,14 +164,22 @@ std::vector<Cell> grid(int h) {
 class SuboptactTightGrid : public ::testing::TestWithParam<int> {};
 
 TEST_P(SuboptactTightGrid, AttainsClosedFormWithComputedHypotheses) {
-  int in_range = 0, in_range_x0 = 0, total = 0;
+  int in_range = 0, in_range_x0 = 0, total = 0, impossible = 0;
   for (const auto& cell : grid(GetParam())) {
     ++total;
     if (check_cell(cell, false).in_range) ++in_range;
-    if (check_cell(cell, true).in_range) ++in_range_x0;
+    auto x0 = check_cell(cell, true);
+    if (x0.in_range) ++in_range_x0;
+    if (x0.impossible) ++impossible;
+    if (!x0.in_range && !x0.impossible)
+      std::cout
+          << "[thm:suboptactight] not attained by the construction (either reading), though not above 1/(1-gamma): "
+          << describe(cell) << "\n";
   }
   std::cout << "[thm:suboptactight] h=" << GetParam() << ": " << total << " cells; closed form attained at " << in_range
-            << " (Y-chain deficit only), " << in_range_x0 << " (with X0's deficit)\n";
+            << " (Y-chain deficit only), " << in_range_x0
+            << " (with X0's deficit); closed form above 1/(1-gamma) (unattainable by any MDP) at " << impossible
+            << "\n";
   EXPECT_GT(in_range, total / 2);
 }
 
@@ -286,6 +297,55 @@ TEST(SuboptactTight, SuboptdqcFailsForTheWorstUncoveredContinuation) {
     const R bound = bounds::suboptdqc(gamma, h, eps);
     EXPECT_GT(opt.V[0] - bullet.lo[0], bound);
     EXPECT_LE(opt.V[0] - bullet.hi[0], bound);
+  }
+}
+
+// Steps 4 and 7 chunk by chunk: the conditionals P_D(s_{t+h'} | X0, chunk) and
+// the blind rollouts T(s_{t+h'} | X0, chunk_{0:h'}) for every h' = 1..h (the
+// text's ranges h' <= h-1 and h' <= h-2 in eq:suboptact-dbottom disagree; the
+// marginals hold for every h' = 1..h, with Y_h = X0).
+TEST(SuboptactTight, ChunkMarginalsAtEveryStep) {
+  const R eps(1, 10), c1(1, 40), c4(1, 20);
+  for (int h : {2, 3, 4, 6}) {
+    SuboptactTightParameters p;
+    p.h = h;
+    auto instance = constructions::thm_suboptactight<R>(p, R(1, 2), eps, c1, R(1, 100), R(1, 40), c4, R(1, 2));
+    const SuboptactTightStates st{h};
+    std::map<std::vector<int>, ChunkLeaf<R>> leaves;
+    for_each_supported_chunk(instance.mdp, instance.data, 0, h,
+                             [&](const ChunkLeaf<R>& leaf) { leaves.emplace(leaf.actions, leaf); });
+    auto conditional = [&](const std::vector<int>& c, int k) {
+      const auto& leaf = leaves.at(c);
+      StateDistribution<R> out;
+      for (const auto& [x, q] : leaf.joint[static_cast<std::size_t>(k)]) out[x] = q / leaf.probability;
+      return out;
+    };
+    auto rollout = [&](const std::vector<int>& c, int k) { return leaves.at(c).rollout[static_cast<std::size_t>(k)]; };
+    const R one(1);
+    for (int k = 1; k <= h; ++k) {
+      SCOPED_TRACE("h=" + std::to_string(h) + " h'=" + std::to_string(k));
+      const int x = k == 1 ? st.x(1) : st.x(k), y = st.y(k), z = st.z(), g = st.g();
+      // Triangle (1,1,..,1): data Y_k (1-eps-c1), G (eps+c1); blind: Y_k, G c1, eps lost to Y~1 then Z.
+      EXPECT_EQ(conditional(chunk(h, 1, 1), k), (StateDistribution<R>{{y, one - eps - c1}, {g, eps + c1}}));
+      StateDistribution<R> blind{{y, one - eps - c1}, {g, c1}, {k == 1 ? st.y_tilde() : z, eps}};
+      EXPECT_EQ(rollout(chunk(h, 1, 1), k), blind);
+      // Circle (1,0,1,..): data Z (1-eps-c4) from Y1, the chain (eps+c4) from Y~1.
+      StateDistribution<R> circle = k == 1 ? StateDistribution<R>{{st.y(1), one - eps - c4}, {st.y_tilde(), eps + c4}}
+                                           : StateDistribution<R>{{z, one - eps - c4}, {y, eps + c4}};
+      EXPECT_EQ(conditional(chunk(h, 1, 0), k), circle);
+      // Star (0,0,..): data X_k (1-2eps), C then Z (2eps); blind: X_k, X~1 then G (eps), C then Z (eps).
+      StateDistribution<R> star = k == 1 ? StateDistribution<R>{{x, one - 2 * eps}, {st.c(), 2 * eps}}
+                                         : StateDistribution<R>{{x, one - 2 * eps}, {z, 2 * eps}};
+      EXPECT_EQ(conditional(chunk(h, 0, 0), k), star);
+      StateDistribution<R> star_blind =
+          k == 1 ? StateDistribution<R>{{x, one - 2 * eps}, {st.x_tilde(), eps}, {st.c(), eps}}
+                 : StateDistribution<R>{{x, one - 2 * eps}, {g, eps}, {z, eps}};
+      EXPECT_EQ(rollout(chunk(h, 0, 0), k), star_blind);
+      // Diamond (0,1,0,..), E2: data X_k (1-2eps), X~1 then Z (2eps).
+      StateDistribution<R> diamond = k == 1 ? StateDistribution<R>{{x, one - 2 * eps}, {st.x_tilde(), 2 * eps}}
+                                            : StateDistribution<R>{{x, one - 2 * eps}, {z, 2 * eps}};
+      EXPECT_EQ(conditional(chunk(h, 0, 1), k), diamond);
+    }
   }
 }
 
