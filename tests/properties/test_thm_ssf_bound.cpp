@@ -1,0 +1,178 @@
+// thm:ssf-bound: D alpha-open-loop mixed (D = beta D* + (1 - beta) D°, D*
+// optimal, D° strongly open-loop consistent, eq:ssf-bound-c2) and M free of
+// theta_h-stochastic shortcuts give, on supp(P_D*(s_t)),
+//   V* - V-bullet <= alpha/((1-gamma)^2 (1-gamma^h(1-alpha))) + theta gamma^h/((1-gamma)(1-gamma^h)).
+// Random exact instances: D* a stationary optimal policy, D° open-loop
+// chunks, both starting everywhere (so beta is one constant); the kernel
+// computes the decomposition, D*'s optimality, D°'s strong OLC (eps 0), the
+// least alpha (properties/open_loop_mix.hpp) and the least theta with the
+// discount (properties/shortcuts.hpp). Then a local search for a violation.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <random>
+
+#include "support/optvar_checks.hpp"
+#include "support/optvar_random.hpp"
+
+using namespace olc;
+
+namespace {
+
+struct SsfMeasure {
+  bool in_scope = false;
+  std::string why;
+  Rational alpha, theta, bound, worst_gap{0};
+  int worst = -1;
+};
+
+SsfMeasure measure_ssf(const Instance<Rational>& instance) {
+  const auto& mdp = instance.mdp;
+  const int h = instance.h;
+  SsfMeasure m;
+  check_support_closed(mdp, instance.data, h);
+  auto opt = optimal_values(mdp);
+  auto mix = open_loop_mix(mdp, instance.data, h);
+  if (!mix.decomposable) return m.why = mix.not_decomposable, m;
+  if (mix.star.components.empty() || mix.open_loop.components.empty()) return m.why = "no D* or no D°", m;
+  if (auto w = not_optimal_witness(mdp, mix.star, h, opt)) return m.why = *w, m;
+  auto olc = open_loop_consistency(mdp, mix.open_loop, h);
+  if (olc.strong_eps != 0) return m.why = "D° not strongly OLC", m;
+  if (!mix.beta_constant) return m.why = "beta varies with s_t", m;
+  if (!(mix.beta > 0 && mix.beta < 1)) return m.why = "beta outside (0, 1)", m;
+  if (!test::rewards_in_unit(mdp)) return m.why = "rewards outside [0, 1]", m;
+  m.alpha = mix.alpha;
+  m.theta = stochastic_shortcuts(mdp, h, opt.V).theta;
+  m.bound = bounds::ssf_bound(mdp.gamma, h, m.alpha, m.theta);
+  auto fp = chunked_fixed_point(mdp, instance.data, h);
+  auto bullet = closed_loop_value(mdp, first_actions(fp.best));
+  for (int s : support_states(mix.star)) {
+    Rational g = opt.V[static_cast<std::size_t>(s)] - bullet.lo[static_cast<std::size_t>(s)];
+    if (m.worst < 0 || g > m.worst_gap) m.worst = s, m.worst_gap = g;
+  }
+  m.in_scope = true;
+  return m;
+}
+
+// D* (optimal, share beta) and D° (open-loop chunks, some of them D*'s own
+// chunks with a small probability so that alpha is small but positive).
+Instance<Rational> ssf_random_instance(std::uint64_t seed) {
+  random::RandomInstanceOptions o;
+  o.max_components = 1;
+  o.allow_open_loop = false;
+  auto instance = random::random_instance(seed, o);
+  std::mt19937_64 rng(seed * 31337 + 7);
+  auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  const auto& mdp = instance.mdp;
+  const int n = mdp.num_states(), A = mdp.num_actions(), h = instance.h;
+  instance.data.components.clear();
+  test::set_random_star(instance, rng, true, Rational(uniform(1, 3), 4));
+  // set_random_star rescales the others to 1 - share: add D° with weight 1 - share.
+  const Rational share = instance.data.components[0].weight;
+  auto opt = optimal_values(mdp);
+  Component<Rational> open;
+  open.name = "D° (open-loop)";
+  open.json_path = "data.components[1]";
+  open.weight = 1 - share;
+  open.open_loop = true;
+  for (int s = 0; s < n; ++s) open.start[s] = Rational(1, n);
+  OpenLoopBehaviour<Rational> b;
+  b.chunks_at.resize(static_cast<std::size_t>(n));
+  const int mode = uniform(0, 2);  // 0: random chunks; 1: plus an optimal-looking chunk; 2: mostly D*'s first actions
+  for (int s = 0; s < n; ++s) {
+    auto& chunks = b.chunks_at[static_cast<std::size_t>(s)];
+    const int count = uniform(1, 3);
+    for (int j = 0; j < count; ++j) {
+      std::vector<int> c;
+      for (int k = 0; k < h; ++k) c.push_back(uniform(0, A - 1));
+      if (mode == 2) c[0] = opt.greedy[static_cast<std::size_t>(s)][0];
+      chunks.push_back({c, Rational(1)});
+    }
+    if (mode >= 1) {
+      // Follow greedy actions along the most likely successor: often a D* chunk.
+      std::vector<int> c;
+      int x = s;
+      for (int k = 0; k < h; ++k) {
+        int a = opt.greedy[static_cast<std::size_t>(x)][0];
+        c.push_back(a);
+        x = mdp.next(x, a).front().next;
+      }
+      chunks.push_back({c, Rational(1)});
+    }
+    const int total = static_cast<int>(chunks.size());
+    for (auto& c : chunks) c.probability = Rational(1, total);
+  }
+  open.behaviour = std::move(b);
+  instance.data.components.push_back(std::move(open));
+  return instance;
+}
+
+}  // namespace
+
+TEST(ThmSsfBound, RandomInstances) {
+  int instances = 0, in_scope = 0, positive_alpha = 0;
+  double ratio = 0;
+  for (std::uint64_t seed = 1; seed <= 1150; ++seed) {
+    auto instance = ssf_random_instance(seed);
+    auto m = measure_ssf(instance);
+    ++instances;
+    if (!m.in_scope) continue;
+    ++in_scope;
+    if (m.alpha > 0) ++positive_alpha;
+    EXPECT_LE(m.worst_gap, m.bound) << "seed " << seed;
+    if (m.bound > 0) ratio = std::max(ratio, to_double(m.worst_gap / m.bound));
+  }
+  std::cout << "[thm:ssf-bound] random: " << instances << " instances, " << in_scope << " in scope ("
+            << 100.0 * in_scope / instances << "%), alpha > 0 on " << positive_alpha << "; largest actual/bound "
+            << ratio << "\n";
+  EXPECT_GE(in_scope, 1000);
+}
+
+// Local search for a violation: mutate a reward, a transition row, D*'s
+// share or one open-loop chunk; keep the mutation when it stays in scope and
+// actual/bound grows.
+TEST(ThmSsfBound, HillClimb) {
+  double best = 0;
+  int evaluations = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    std::mt19937_64 rng(seed * 7777);
+    auto instance = ssf_random_instance(seed + 9000);
+    auto score = [&](const Instance<Rational>& in) -> std::optional<double> {
+      ++evaluations;
+      auto m = measure_ssf(in);
+      if (!m.in_scope) return std::nullopt;
+      EXPECT_LE(m.worst_gap, m.bound) << "hill-climb seed " << seed;
+      return m.bound > 0 ? to_double(m.worst_gap / m.bound) : 0.0;
+    };
+    auto current = score(instance);
+    if (!current) continue;
+    for (int step = 0; step < 25; ++step) {
+      auto next = instance;
+      auto& mdp = next.mdp;
+      const int s = std::uniform_int_distribution<int>(0, mdp.num_states() - 1)(rng);
+      const int a = std::uniform_int_distribution<int>(0, mdp.num_actions() - 1)(rng);
+      const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
+      if (kind == 0) set_reward(mdp, s, a, Rational(std::uniform_int_distribution<int>(0, 4)(rng), 4));
+      if (kind == 1) {
+        mdp.transitions[mdp.index(s, a)].clear();
+        for (const auto& [y, p] : random::random_distribution(rng, random::range(mdp.num_states()), 6))
+          set_transition(mdp, s, a, y, p);
+      }
+      if (kind == 2) {
+        auto& ol = std::get<OpenLoopBehaviour<Rational>>(next.data.components[1].behaviour);
+        auto& chunk = ol.chunks_at[static_cast<std::size_t>(s)][0].actions;
+        chunk[static_cast<std::size_t>(std::uniform_int_distribution<int>(0, next.h - 1)(rng))] = a;
+      }
+      // Keep D* optimal after the change (its policy re-drawn from the greedy sets).
+      auto open = next.data.components[1];
+      next.data.components.resize(1);
+      test::set_random_star(next, rng, true, Rational(std::uniform_int_distribution<int>(1, 3)(rng), 4));
+      open.weight = 1 - next.data.components[0].weight;
+      next.data.components.push_back(open);
+      auto v = score(next);
+      if (v && *v >= *current) instance = std::move(next), current = v;
+    }
+    best = std::max(best, *current);
+  }
+  std::cout << "[thm:ssf-bound] hill-climb: " << evaluations << " evaluations, largest actual/bound " << best << "\n";
+}
