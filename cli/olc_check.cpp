@@ -168,6 +168,7 @@ template <class S> int report(const Instance<S>& instance, const Options& option
       t["actual"] = row.actual.lo == row.actual.hi ? value(row.actual.lo)
                                                    : json{{"lo", value(row.actual.lo)}, {"hi", value(row.actual.hi)}};
       t["holds"] = row.holds;
+      t["holds_for_every_uncovered_choice"] = row.certain;
       if (row.witness >= 0) t["witness_state"] = name(row.witness);
       if (!row.note.empty()) t["note"] = row.note;
       theorems[row.label] = t;
@@ -253,7 +254,8 @@ template <class S> int report(const Instance<S>& instance, const Options& option
          << show_range(row.actual);
     if (row.witness >= 0) text << " at " << name(row.witness);
     if (!row.holds) text << "   VIOLATED: a counterexample to the paper";
-    else if (row.hypotheses_hold) text << "   holds";
+    else if (row.hypotheses_hold && row.certain) text << "   holds";
+    else if (row.hypotheses_hold) text << "   holds for some choices at uncovered states, not for all";
     text << "\n";
     if (!row.note.empty()) text << "    note: " << row.note << "\n";
   }

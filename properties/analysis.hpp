@@ -8,7 +8,10 @@
 #include "properties/data_star.hpp"
 #include "properties/determinism.hpp"
 #include "properties/olc.hpp"
+#include "properties/open_loop_mix.hpp"
+#include "properties/shortcuts.hpp"
 #include "properties/suboptimality.hpp"
+#include "properties/variability.hpp"
 #include "solvers/chunk_values.hpp"
 
 #include <functional>
@@ -57,6 +60,7 @@ template <class S> struct TheoremRow {
   ValueRange<S> actual{S(0), S(0)};  // worst state; an interval where execution has free choices
   int witness = -1;
   bool holds = true;  // false only when the hypotheses hold and the whole interval breaks the bound
+  bool certain = true;  // the whole interval meets the bound (else it depends on uncovered choices)
   std::string note;
 };
 
@@ -89,6 +93,11 @@ template <class S> struct Analysis {
   ExecutedValue<S> v_plus_n;
   Determinism<S> determinism;
   Suboptimality<S> suboptimality;  // delta_n, delta~_n of D for n = instance.n
+  LocalVariability<S> local_variability;    // theta_L (def:opt-var given s_t, a_t, per component)
+  GlobalVariability<S> global_variability;  // theta_G (given s_t, a_{t:t+h}, the mixture)
+  Shortcuts<S> shortcuts;                   // def:ss with gamma^h on V*(s_{t+h}) (reports/errata.md)
+  OpenLoopMix<S> open_loop_mix;             // alpha of Open-loop Data Mix
+  OlcResult<S> olc_open_loop;               // D°'s OLC
   std::vector<TheoremRow<S>> theorems;
 };
 
@@ -121,6 +130,7 @@ void evaluate_row(TheoremRow<S>& row, const std::vector<int>& states, Gap gap) {
   }
   bool broken = row.lower_bound ? row.actual.hi < row.bound : row.actual.lo > row.bound;
   row.holds = !(row.hypotheses_hold && broken);
+  row.certain = row.lower_bound ? row.actual.lo >= row.bound : row.actual.hi <= row.bound;
   if (!row.holds) row.witness = worst_lo_state;
 }
 
@@ -159,7 +169,13 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
     a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best);
     a.v_bullet = closed_loop_value(mdp, first_actions(a.fixed_point.best));
     a.v_star_ac = optimal_chunk_value(mdp, h, options.max_chunks * 50);
+    a.local_variability = local_variability(mdp, instance.data, h, a.optimal.V);
+    a.global_variability = global_variability(mdp, instance.data, h, a.optimal.V, options.max_chunks);
+    a.open_loop_mix = open_loop_mix(mdp, instance.data, h);
+    if (a.open_loop_mix.decomposable)
+      a.olc_open_loop = open_loop_consistency(mdp, a.open_loop_mix.open_loop, h, {true, options.max_chunks});
   }
+  a.shortcuts = stochastic_shortcuts(mdp, h, a.optimal.V, true);
 
   const S range = a.scale.range;
   auto factor = [&](const std::string& label) {
@@ -245,6 +261,47 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       detail::evaluate_row(row, in_scope, [&](int s) {
         return ValueRange<S>{a.v_plus_ac.lo[s] - a.nstep.V.at(s), a.v_plus_ac.hi[s] - a.nstep.V.at(s)};
       });
+      a.theorems.push_back(row);
+    }
+    {  // thm:optvar: D* is D's components flagged optimal.
+      TheoremRow<S> row{"thm:optvar",
+                        "V* - V-bullet <= thL/(1-gamma) + (thG + gamma^h min(thL, thG))/((1-gamma)(1-gamma^h))"};
+      DataDistribution<S> flagged;
+      for (const auto& c : instance.data.components)
+        if (c.optimal && c.weight != S(0)) flagged.components.push_back(c);
+      auto not_optimal = flagged.components.empty() ? std::optional<std::string>("D has no component flagged optimal")
+                                                    : not_optimal_witness(mdp, flagged, h, a.optimal);
+      row.hypotheses_hold = !not_optimal;
+      row.hypotheses = "theta_L = " + to_text(a.local_variability.theta) + " (every component), theta_G = " +
+                       to_text(a.global_variability.theta) + ", D* = the components flagged optimal" +
+                       (not_optimal ? " (" + *not_optimal + ")" : std::string(" (optimal)"));
+      row.bound = range *
+                  bounds::optvar(gamma, h, in_units(a.local_variability.theta), in_units(a.global_variability.theta)) *
+                  factor(row.label);
+      if (flagged.components.empty()) {
+        row.note = "no component flagged optimal: the theorem's decomposition has no D*";
+      } else {
+        detail::evaluate_row(row, support_states(flagged), gap_to_star(a.v_bullet));
+      }
+      a.theorems.push_back(row);
+    }
+    {  // thm:ssf-bound: D = beta D* + (1 - beta) D°.
+      TheoremRow<S> row{"thm:ssf-bound",
+                        "V* - V-bullet <= alpha/((1-gamma)^2 (1-gamma^h (1-alpha))) + theta gamma^h/((1-gamma)(1-gamma^h))"};
+      const auto& mix = a.open_loop_mix;
+      std::optional<std::string> problem;
+      if (!mix.decomposable) problem = mix.not_decomposable;
+      else if (mix.star.components.empty()) problem = std::string("no component flagged optimal");
+      else if (mix.open_loop.components.empty()) problem = std::string("no component flagged open_loop");
+      else if (auto w = not_optimal_witness(mdp, mix.star, h, a.optimal)) problem = "D* not optimal: " + *w;
+      else if (a.olc_open_loop.strong_eps != S(0))
+        problem = "D° is not strongly open-loop consistent (strong eps " + to_text(a.olc_open_loop.strong_eps) + ")";
+      row.hypotheses_hold = !problem;
+      row.hypotheses = "alpha = " + to_text(mix.alpha) + ", free of theta_h-stochastic shortcuts with theta_h = " +
+                       to_text(a.shortcuts.theta) + (problem ? "; " + *problem : std::string("; D = beta D* + (1-beta) D°"));
+      row.bound = (range * bounds::ssf_bound(gamma, h, mix.alpha, in_units(a.shortcuts.theta))) * factor(row.label);
+      if (mix.star.components.empty()) row.note = "no D* component";
+      else detail::evaluate_row(row, support_states(mix.star), gap_to_star(a.v_bullet));
       a.theorems.push_back(row);
     }
     {
