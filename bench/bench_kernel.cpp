@@ -77,11 +77,11 @@ void BM_ClonedChunkPolicyValue(benchmark::State& state) {
 }
 
 // Chunked quantities: a small MDP (branching 2) with long chunks; the
-// supported chunks per start state number 2^h.
+// data starts everywhere, 16 x 2^h supported chunks.
 const Instance<double>& chunked(int h) {
   static std::map<int, Instance<double>> cache;
   auto it = cache.find(h);
-  if (it == cache.end()) it = cache.emplace(h, generated(64, 2, h, 4)).first;
+  if (it == cache.end()) it = cache.emplace(h, generated(16, 2, h)).first;
   return it->second;
 }
 

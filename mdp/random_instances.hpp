@@ -80,7 +80,7 @@ inline Instance<Rational> random_instance(std::uint64_t seed, const RandomInstan
       c.behaviour = std::move(b);
     } else {
       MarkovBehaviour<Rational> b;
-      int steps = kind == 0 ? 1 : uniform(2, instance.h);
+      int steps = kind == 0 ? 1 : uniform(2, std::max(2, instance.h));
       for (int k = 0; k < steps; ++k) {
         StepPolicy<Rational> p;
         p.at_state.resize(static_cast<std::size_t>(S));
