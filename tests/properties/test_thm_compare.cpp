@@ -12,6 +12,7 @@
 
 #include "constructions/thm_suboptactight.hpp"
 #include "properties/bounds.hpp"
+#include "properties/suboptimality.hpp"
 #include "support/chunked_checks.hpp"
 #include "support/chunked_search.hpp"
 
@@ -44,6 +45,8 @@ Result evaluate(const Instance<R>& instance, const DataDistribution<R>& star, co
   auto nstep = nstep_fixed_point(mdp, instance.data, n);
   const R dn = delta_n(mdp, instance.data, n, opt);
   out.positive_delta = dn > 0;
+  // Two independent computations of def:suboptdata agree.
+  EXPECT_EQ(dn, data_suboptimality(mdp, instance.data, n, opt.V, opt.Q).delta) << what;
   const R stated_bound = bounds::compare(mdp.gamma, h, n, hyp.data_olc.strong_eps, dn);
   const R bound = bounds::compare(mdp.gamma, h, n, hyp.eps, dn);
   const R subopt = bounds::suboptact(mdp.gamma, h, hyp.eps);

@@ -70,8 +70,9 @@ std::optional<std::string> not_optimal(const Mdp<S>& mdp, const DataDistribution
 }
 
 // delta_n of def:suboptdata: min over (s_t, a_t) in supp(P_D(s_t, a_t)) of
-// Q*(s_t, a_t) - E_D[R_{t:t+n} + gamma^n V*(s_{t+n}) | s_t, a_t]. (Computed
-// here from data_marginals with first_action until properties/ provides it.)
+// Q*(s_t, a_t) - E_D[R_{t:t+n} + gamma^n V*(s_{t+n}) | s_t, a_t], from
+// data_marginals with first_action; test_thm_compare checks it against
+// properties/suboptimality.hpp.
 template <class S>
 S delta_n(const Mdp<S>& mdp, const DataDistribution<S>& data, int n, const OptimalValues<S>& opt) {
   const S gn = power(mdp.gamma, n);
