@@ -1,6 +1,6 @@
 # Sweeps (bound versus actual as CSV), their gnuplot plots and the index
 # page (issue 7): the olc_reports library and the olc_sweep program.
-add_library(olc_reports sweep.cpp sweeps_bias.cpp sweeps_suboptimality.cpp sweeps_closed_loop.cpp plot.cpp index.cpp)
+add_library(olc_reports sweep.cpp sweeps_bias.cpp sweeps_suboptimality.cpp sweeps_closed_loop.cpp sweeps_lemmas.cpp plot.cpp index.cpp)
 target_link_libraries(olc_reports PUBLIC olc_kernel)
 
 add_executable(olc_sweep ${PROJECT_SOURCE_DIR}/cli/olc_sweep.cpp)

@@ -8,7 +8,9 @@ const std::vector<std::string>& design_labels() {
   static const std::vector<std::string> labels{
       "thm:bcvbias",     "thm:bcvbiastight",  "corollary:vb",      "corollary:vbtight", "thm:lottery",
       "thm:suboptact",   "thm:suboptactight", "thm:compare",       "thm:suboptdqc",     "thm:optvar",
-      "thm:optvartight", "thm:ddyn-con",      "prop:comparetight", "thm:ssf-bound"};
+      "thm:optvartight", "thm:ddyn-con",      "prop:comparetight", "thm:ssf-bound",     "lemma:mvp-cp",
+      "lemma:ttvbf",     "lemma:tvc",         "lemma:dpi-fdiv",    "lemma:opt-comp",    "lemma:ns",
+      "lemma:ss-bound",  "lemma:opt-mono"};
   return labels;
 }
 

@@ -12,6 +12,7 @@ const std::vector<Sweep>& registry() {
     detail::add_bias_sweeps(out);
     detail::add_suboptimality_sweeps(out);
     detail::add_closed_loop_sweeps(out);
+    detail::add_lemma_sweeps(out);
     return out;
   }();
   return sweeps;

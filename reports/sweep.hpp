@@ -150,6 +150,7 @@ namespace detail {
 void add_bias_sweeps(std::vector<Sweep>& out);
 void add_suboptimality_sweeps(std::vector<Sweep>& out);
 void add_closed_loop_sweeps(std::vector<Sweep>& out);
+void add_lemma_sweeps(std::vector<Sweep>& out);
 }  // namespace detail
 
 }  // namespace olc::reports
