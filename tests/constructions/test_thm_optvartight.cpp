@@ -166,3 +166,46 @@ TEST(ThmOptvarTight, BundledExampleMatches) {
   EXPECT_EQ(m.theta_global, p.theta_global);
   check(p, "bundled example");
 }
+
+// lemma:optvar-2 also claims V*(X) - V*_ac(X) >= c/(1-gamma) (V*_ac: the best
+// open-loop chunk policy over all A^h chunks). False: blind castle play loses
+// only c1 (the castle's worse action) per mismatched step, so V* - V*_ac is
+// about c1/(2(1-gamma)) whatever c is. The theorem does not claim it; the
+// lemma's fourth line is dropped (reports/errata/thm_optvartight.md).
+TEST(ThmOptvarTight, LemmaFlowerOptimalChunkValue) {
+  int n = 0, fails = 0;
+  double smallest = 1e9;
+  for (int h : {2, 3, 4})
+    for (const Rational& g : {Rational(1, 3), Rational(1, 2), Rational(4, 5)})
+      for (const Rational& fc : {Rational(1, 10), Rational(1, 2), Rational(9, 10)}) {
+        OptvarTightParameters<Rational> p;
+        p.h = h;
+        p.gamma = g;
+        p.theta_local = theta_top(g, h) / 2;
+        p.theta_global = theta_top(g, h) / 4;
+        p.c = fc * c_top(g, h);
+        p.sigma = p.theta_global / (1 - g) / 2;
+        auto instance = constructions::thm_optvartight(p);
+        auto opt = optimal_values(instance.mdp);
+        auto star_ac = optimal_chunk_value(instance.mdp, h);
+        const Rational lhs = opt.V[X] - star_ac.V[X], rhs = p.c / (1 - g);
+        ++n;
+        if (lhs < rhs) ++fails;
+        smallest = std::min(smallest, to_double(lhs / rhs));
+      }
+  std::cout << "[lemma:optvar-2] V* - V*_ac >= c/(1-gamma): fails on " << fails << " of " << n
+            << " points; smallest (V* - V*_ac)/(c/(1-gamma)) " << smallest << "\n";
+  EXPECT_GT(fails, 0);
+  // The kept counterexample: h = 3, gamma = 1/2, c = 9/10 of its range.
+  OptvarTightParameters<Rational> p;
+  p.h = 3;
+  p.gamma = Rational(1, 2);
+  p.theta_local = theta_top(p.gamma, 3) / 2;
+  p.theta_global = theta_top(p.gamma, 3) / 4;
+  p.c = Rational(9, 10) * c_top(p.gamma, 3);
+  p.sigma = p.theta_global / (1 - p.gamma) / 2;
+  check(p, "V*_ac counterexample");  // every hypothesis of the theorem and its two conclusions hold
+  auto instance = constructions::thm_optvartight(p);
+  auto opt = optimal_values(instance.mdp);
+  EXPECT_LT(opt.V[X] - optimal_chunk_value(instance.mdp, 3).V[X], p.c / (1 - p.gamma));
+}

@@ -176,3 +176,97 @@ TEST(ThmSsfBound, HillClimb) {
   }
   std::cout << "[thm:ssf-bound] hill-climb: " << evaluations << " evaluations, largest actual/bound " << best << "\n";
 }
+
+namespace {
+
+// A targeted attempt at the alpha term. X, Y: the optimal action (oX at X, oY
+// at Y, reward 1) moves to X or Y with probability 1/2; the other one of the
+// two earns 0 and falls into Z (absorbing, 0). u (reward 1 - epsilon) and d
+// (reward 1 - kappa) move to X or Y. No stochastic shortcut (theta = 0). D°
+// replays every chunk of D* blind (diluting Qhat+ of D*'s chunks by alpha)
+// with probability p_in, and otherwise plays (d, u, ..., u): pi+_ac takes that
+// chunk once kappa is small enough, and pi-bullet loses kappa per step.
+Instance<Rational> dilution(const Rational& g, int h, const Rational& beta, const Rational& p_in, const Rational& kappa,
+                            const Rational& epsilon) {
+  enum { X, Y, Z };
+  enum { oX, oY, u, d };
+  Instance<Rational> instance;
+  instance.h = instance.n = h;
+  auto& mdp = instance.mdp = make_mdp<Rational>({"X", "Y", "Z"}, {"oX", "oY", "u", "d"}, g);
+  const Rational half(1, 2);
+  for (int s : {int(X), int(Y)}) {
+    const int good = s == X ? oX : oY, bad = s == X ? oY : oX;
+    for (int a : {good, int(u), int(d)}) set_transition(mdp, s, a, X, half), set_transition(mdp, s, a, Y, half);
+    set_transition(mdp, s, bad, Z, Rational(1));
+    set_reward(mdp, s, good, Rational(1));
+    set_reward(mdp, s, u, 1 - epsilon);
+    set_reward(mdp, s, d, 1 - kappa);
+  }
+  for (int a = 0; a < 4; ++a) set_transition(mdp, Z, a, Z, Rational(1));
+  Component<Rational> star;
+  star.name = "D*";
+  star.json_path = "data.components[0]";
+  star.weight = beta;
+  star.optimal = true;
+  for (int s : {int(X), int(Y), int(Z)}) star.start[s] = Rational(1, 3);
+  MarkovBehaviour<Rational> pi;
+  pi.steps.resize(1);
+  pi.steps[0].at_state = {{{oX, Rational(1)}}, {{oY, Rational(1)}}, {{oX, Rational(1)}}};
+  star.behaviour = pi;
+  Component<Rational> open;
+  open.name = "D°";
+  open.json_path = "data.components[1]";
+  open.weight = 1 - beta;
+  open.open_loop = true;
+  open.start = star.start;
+  OpenLoopBehaviour<Rational> ol;
+  ol.chunks_at.resize(3);
+  for (int s : {int(X), int(Y)}) {
+    auto& chunks = ol.chunks_at[static_cast<std::size_t>(s)];
+    const int tails = 1 << (h - 1);
+    for (int bits = 0; bits < tails; ++bits) {  // every chunk of D* from s
+      std::vector<int> c{s == X ? oX : oY};
+      for (int k = 1; k < h; ++k) c.push_back((bits >> (k - 1)) & 1 ? oY : oX);
+      chunks.push_back({c, p_in / tails});
+    }
+    std::vector<int> c(static_cast<std::size_t>(h), u);
+    c[0] = d;
+    if (p_in < 1) chunks.push_back({c, 1 - p_in});
+  }
+  ol.chunks_at[Z].push_back({std::vector<int>(static_cast<std::size_t>(h), oX), Rational(1)});
+  open.behaviour = ol;
+  instance.data.components = {star, open};
+  return instance;
+}
+
+}  // namespace
+
+TEST(ThmSsfBound, TargetedDilution) {
+  double best = 0;
+  int n = 0;
+  for (const Rational& g : {Rational(1, 2), Rational(9, 10)})
+    for (int h : {2, 3, 4})
+      for (const Rational& beta : {Rational(1, 10), Rational(1, 2), Rational(9, 10)})
+        for (const Rational& p_in : {Rational(1, 10), Rational(1, 2), Rational(9, 10)}) {
+          // Bisection on kappa for the largest one (to 2^-20) at which pi+_ac(X) is (d, u, ..., u).
+          Rational lo(0), hi(1);
+          auto chooses_d = [&](const Rational& kappa) {
+            auto in = dilution(g, h, beta, p_in, kappa, Rational(1, 1000));
+            auto fp = chunked_fixed_point(in.mdp, in.data, h);
+            for (const auto& c : fp.best.at(0))
+              if (c[0] == 3) return true;
+            return false;
+          };
+          for (int i = 0; i < 20; ++i) {
+            Rational mid = (lo + hi) / 2;
+            (chooses_d(mid) ? lo : hi) = mid;
+          }
+          auto m = measure_ssf(dilution(g, h, beta, p_in, lo, Rational(1, 1000)));
+          ASSERT_TRUE(m.in_scope) << m.why;
+          EXPECT_EQ(m.theta, 0);
+          EXPECT_LE(m.worst_gap, m.bound);
+          ++n;
+          if (m.bound > 0) best = std::max(best, to_double(m.worst_gap / m.bound));
+        }
+  std::cout << "[thm:ssf-bound] targeted dilution: " << n << " instances, largest actual/bound " << best << "\n";
+}
