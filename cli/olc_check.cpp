@@ -169,6 +169,7 @@ template <class S> int report(const Instance<S>& instance, const Options& option
                                                    : json{{"lo", value(row.actual.lo)}, {"hi", value(row.actual.hi)}};
       t["holds"] = row.holds;
       t["holds_for_every_uncovered_choice"] = row.certain;
+      t["informational"] = row.informational;
       if (row.witness >= 0) t["witness_state"] = name(row.witness);
       if (!row.note.empty()) t["note"] = row.note;
       theorems[row.label] = t;
@@ -248,6 +249,13 @@ template <class S> int report(const Instance<S>& instance, const Options& option
     text << "    hypotheses " << (row.hypotheses_hold ? "hold" : "do NOT hold") << ": " << row.hypotheses << "\n";
     if (!row.evaluated) {
       text << "    not evaluated: " << row.note << "\n";
+      continue;
+    }
+    if (row.informational) {
+      text << "    attained " << show_range(row.actual);
+      if (row.witness >= 0) text << " at " << name(row.witness);
+      text << "   (a tightness result: nothing to violate)\n";
+      if (!row.note.empty()) text << "    note: " << row.note << "\n";
       continue;
     }
     text << "    " << (row.lower_bound ? "lower bound " : "bound ") << show(row.bound) << "   actual "

@@ -61,6 +61,7 @@ template <class S> struct TheoremRow {
   int witness = -1;
   bool holds = true;  // false only when the hypotheses hold and the whole interval breaks the bound
   bool certain = true;  // the whole interval meets the bound (else it depends on uncovered choices)
+  bool informational = false;  // a tightness result: shows what the instance attains, no verdict
   std::string note;
 };
 
@@ -242,6 +243,12 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       TheoremRow<S> row{"thm:suboptdqc", "V* - V-bullet <= (bound of thm:suboptact) / (1 - gamma)"};
       row.hypotheses_hold = hold;
       row.hypotheses = hyp;
+      // reports/errata.md (thm:suboptdqc): false when closed-loop execution
+      // leaves the data; the corrected statement asks that it never does.
+      row.hypotheses_hold = hold && a.v_bullet.uncovered.empty();
+      if (!a.v_bullet.uncovered.empty())
+        row.hypotheses += "; closed-loop execution reaches states the data never covers (the corrected statement "
+                          "excludes this, see reports/errata.md)";
       row.bound = range * bounds::suboptdqc(gamma, h, eps) * factor(row.label);
       detail::evaluate_row(row, star_support, gap_to_star(a.v_bullet));
       a.theorems.push_back(row);
@@ -249,12 +256,13 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
     {
       TheoremRow<S> row{"thm:compare", "V+_ac - Vhat+_n >= delta_n / (1 - gamma^n) - (bound of thm:suboptact)"};
       row.lower_bound = true;
-      auto gap = state_support_gap(mdp, instance.data, a.data_star.data);
-      row.hypotheses_hold = n > 1 && !gap;
-      row.hypotheses = "D strongly " + to_text(a.olc.strong_eps) + "-OLC and delta_n-sub-optimal with delta_n = " +
-                       to_text(a.suboptimality.delta) + " (n = " + std::to_string(n) + (n > 1 ? "" : ", but def:suboptdata needs n > 1") +
-                       "), supp(P_D(s_t)) " + (gap ? "does NOT contain supp(P_D*(s_t)): " + *gap : "contains supp(P_D*(s_t))");
-      row.bound = (range * bounds::compare(gamma, h, n, a.olc.strong_eps, in_units(a.suboptimality.delta))) * factor(row.label);
+      // reports/errata.md (thm:compare): the stated hypotheses (D strongly
+      // OLC, state supports) are not enough; the corrected statement takes
+      // thm:suboptact's (D and D* strongly eps-OLC, chunk supports).
+      row.hypotheses_hold = n > 1 && hold;
+      row.hypotheses = hyp + ", D delta_n-sub-optimal with delta_n = " + to_text(a.suboptimality.delta) + " (n = " +
+                       std::to_string(n) + (n > 1 ? ")" : "; def:suboptdata needs n > 1)");
+      row.bound = (range * bounds::compare(gamma, h, n, eps, in_units(a.suboptimality.delta))) * factor(row.label);
       std::vector<int> in_scope;
       for (int s : star_support)
         if (a.nstep.V.count(s)) in_scope.push_back(s);
@@ -302,6 +310,37 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       row.bound = (range * bounds::ssf_bound(gamma, h, mix.alpha, in_units(a.shortcuts.theta))) * factor(row.label);
       if (mix.star.components.empty()) row.note = "no D* component";
       else detail::evaluate_row(row, support_states(mix.star), gap_to_star(a.v_bullet));
+      a.theorems.push_back(row);
+    }
+    {  // thm:lottery (tightness): under weak OLC alone V* - V+_ac can reach gamma c/(1-gamma), c < 1/2.
+      TheoremRow<S> row{"thm:lottery", "weak OLC alone: V* - V+_ac = V*_ac - V+_ac = gamma c / (1 - gamma) is attainable, c < 1/2"};
+      row.informational = true;
+      row.hypotheses_hold = !a.chunk_support_gap;
+      row.hypotheses = "D weakly " + to_text(a.olc.weak_eps) + "-OLC, supp(D) " +
+                       (a.chunk_support_gap ? "does NOT contain supp(D*)" : "contains supp(D*)");
+      row.bound = S(0);
+      detail::evaluate_row(row, star_support, gap_to_star(a.v_plus_ac));
+      row.holds = true;
+      if (row.witness >= 0 && gamma != S(0)) {
+        row.bound = row.actual.hi;
+        row.note = "attained c = (1 - gamma) (V* - V+_ac) / (gamma * range) = " +
+                   to_text(in_units(row.actual.hi) * (S(1) - gamma) / gamma) + "; V*_ac - V+_ac = " +
+                   to_text(a.v_star_ac.V[row.witness] - a.v_plus_ac.hi[row.witness]);
+      }
+      a.theorems.push_back(row);
+    }
+    {  // prop:comparetight (tightness): V+_ac - V+_n = delta~_n/(1-gamma) - sigma, V* = V+_ac on supp(D*).
+      TheoremRow<S> row{"prop:comparetight", "V+_ac - V+_n = delta~_n / (1 - gamma) - sigma is attainable, with V* = V+_ac"};
+      row.informational = true;
+      row.hypotheses_hold = true;
+      row.hypotheses = "D delta~_n-optimal with delta~_n = " + to_text(a.suboptimality.delta_tilde) + " (n = " +
+                       std::to_string(n) + ")";
+      row.bound = range * bounds::comparetight(gamma, in_units(a.suboptimality.delta_tilde), S(0));
+      detail::evaluate_row(row, star_support, [&](int s) {
+        return ValueRange<S>{a.v_plus_ac.lo[s] - a.v_plus_n.hi[s], a.v_plus_ac.hi[s] - a.v_plus_n.lo[s]};
+      });
+      row.holds = true;
+      row.note = "bound column = delta~_n / (1 - gamma); sigma = bound - actual";
       a.theorems.push_back(row);
     }
     {

@@ -8,7 +8,9 @@ function(olc_test name source)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE OLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              OLC_CHECK_BINARY="$<TARGET_FILE:olc_check>")
-  add_dependencies(${name} olc_check)
+  if(source MATCHES "^cli/")  # only the command-line suites run the binary
+    add_dependencies(${name} olc_check)
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARGN}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
