@@ -85,7 +85,7 @@ struct Options {
   std::string x_axis;
   std::string replot;
   bool all = false;
-  std::string out_dir = "sweeps";
+  std::string out_dir = "reports/sweeps";
   bool list = false;
   bool quiet = false;
 };
@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
   app.add_option("--x", o.x_axis, "tightness plots: the column on the x-axis (default per result, e.g. eps)");
   app.add_option("--replot", o.replot, "plot an existing CSV of LABEL (e.g. an interrupted run) instead of sweeping");
   app.add_flag("--all", o.all, "run every default sweep, plot each, and write DIR/index.md");
-  app.add_option("--out", o.out_dir, "--all: the output directory (default: sweeps)");
+  app.add_option("--out", o.out_dir, "--all: the output directory (default: reports/sweeps)");
   app.add_flag("--list", o.list, "list the results with a sweep, their parameters and defaults");
   app.add_flag("-q,--quiet", o.quiet, "no progress on standard error (shown only when it is a terminal)");
   try {

@@ -163,7 +163,9 @@ std::string bound_script(const Sweep& sweep, const CsvTable& table, const std::s
       "set title " + literal(sweep.label + ": " + sweep.title + " (" + std::to_string(count) + " instances)") + "\n";
   body += "set xlabel " + literal("bound: " + sweep.bound_text + "  (" + sweep.label + ")") + "\n";
   body += "set ylabel " + literal("actual: " + sweep.actual_text) + "\n";
-  body += "set key left top box\nset grid\nset size ratio -1\n";
+  // The key goes where no point can be: above the diagonal for upper bounds, below it for lower ones.
+  body += std::string("set key ") + (sweep.relation == Relation::lower ? "right bottom" : "left top") +
+          " box opaque\nset grid\nset size ratio -1\n";
   body += "set xrange [" + fmt(lo - pad) + ":" + fmt(hi + pad) + "]\nset yrange [" + fmt(lo - pad) + ":" +
           fmt(hi + pad) + "]\n";
   return terminals(base, data + body + plot + "\n");
