@@ -90,7 +90,7 @@ TEST(ThmOptvar, FailsWithoutCoverageAtZeroVariability) {
 
 // Finding 2, literal hypotheses: the flower with theta_far = thL.
 TEST(ThmOptvar, MinIsWrongFlowerAttainsThetaLocalPlusGlobal) {
-  int violated = 0;
+  int violated = 0, above_simplified = 0;
   Rational worst_ratio(0);
   for (int h : {2, 3, 4, 6})
     for (const Rational& g : {Rational(1, 3), Rational(1, 2), Rational(3, 5)})
@@ -117,9 +117,14 @@ TEST(ThmOptvar, MinIsWrongFlowerAttainsThetaLocalPlusGlobal) {
         EXPECT_GT(gap, m.stated);
         ++violated;
         worst_ratio = std::max(worst_ratio, gap / m.stated);
+        // The theorem's simplified form thL H + 2 thG H Hbar.
+        const Rational H = 1 / (1 - g), Hbar = 1 / (1 - G);
+        if (gap > p.theta_local * H + 2 * p.theta_global * H * Hbar) ++above_simplified;
       }
   std::cout << "[thm:optvar] flower with theta_far = thL: " << violated
-            << " instances above the stated bound, largest actual/stated " << to_double(worst_ratio) << "\n";
+            << " instances above the stated bound, largest actual/stated " << to_double(worst_ratio) << "; "
+            << above_simplified << " also above thL H + 2 thG H Hbar\n";
+  EXPECT_GT(above_simplified, 0);
 }
 
 // Finding 2 with D* at every state (coverage holds): still above the stated
