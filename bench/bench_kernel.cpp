@@ -2,12 +2,12 @@
 // generated MDP with 10^5 states and 10^6 transitions, and the chunked
 // quantities on h = 8 to 12 with tens of thousands of supported chunks.
 // Run: ./build/bench/bench_kernel  (figures in docs/performance.md)
-#include "properties/olc.hpp"
-#include "solvers/chunk_values.hpp"
-
 #include <benchmark/benchmark.h>
 
 #include <random>
+
+#include "properties/olc.hpp"
+#include "solvers/chunk_values.hpp"
 
 namespace {
 
@@ -88,7 +88,8 @@ const Instance<double>& chunked(int h) {
 void BM_StrongOlc(benchmark::State& state) {
   const auto& instance = chunked(static_cast<int>(state.range(0)));
   for (auto _ : state)
-    benchmark::DoNotOptimize(open_loop_consistency(instance.mdp, instance.data, instance.h, {true, 10000000}).strong_eps);
+    benchmark::DoNotOptimize(
+        open_loop_consistency(instance.mdp, instance.data, instance.h, {true, 10000000}).strong_eps);
   state.counters["chunks"] = static_cast<double>(check_chunk_limit(instance.mdp, instance.data, instance.h, 100000000));
 }
 

@@ -1,14 +1,13 @@
 // olc_check: the full analysis of one MDP and its data: open-loop
 // consistency, every value of the theory, and the theorem panel.
-#include "mdp/json_io.hpp"
-#include "properties/analysis.hpp"
-
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "mdp/json_io.hpp"
+#include "properties/analysis.hpp"
 
 namespace {
 
@@ -31,12 +30,14 @@ json value(const Rational& x) { return to_text(x); }
 json value(const Mpfr& x) { return to_text(x); }
 json value(double x) { return x; }
 
-template <class S> json interval(const ExecutedValue<S>& e, int s) {
+template <class S>
+json interval(const ExecutedValue<S>& e, int s) {
   if (e.exact_at(s)) return value(e.lo[static_cast<std::size_t>(s)]);
   return json{{"lo", value(e.lo[static_cast<std::size_t>(s)])}, {"hi", value(e.hi[static_cast<std::size_t>(s)])}};
 }
 
-template <class S> std::string show(const S& x) {
+template <class S>
+std::string show(const S& x) {
   if constexpr (is_exact<S>()) {
     std::string exact = to_text(x);
     if (exact.find('/') == std::string::npos) return exact;
@@ -48,16 +49,19 @@ template <class S> std::string show(const S& x) {
   }
 }
 
-template <class S> std::string show_interval(const ExecutedValue<S>& e, int s) {
+template <class S>
+std::string show_interval(const ExecutedValue<S>& e, int s) {
   if (e.exact_at(s)) return show(e.lo[static_cast<std::size_t>(s)]);
   return "[" + show(e.lo[static_cast<std::size_t>(s)]) + ", " + show(e.hi[static_cast<std::size_t>(s)]) + "]";
 }
 
-template <class S> std::string show_range(const ValueRange<S>& r) {
+template <class S>
+std::string show_range(const ValueRange<S>& r) {
   return r.lo == r.hi ? show(r.lo) : "[" + show(r.lo) + ", " + show(r.hi) + "]";
 }
 
-template <class S> int report(const Instance<S>& instance, const Options& options) {
+template <class S>
+int report(const Instance<S>& instance, const Options& options) {
   AnalysisOptions analysis_options;
   analysis_options.chunks = options.chunks;
   analysis_options.max_chunks = options.max_chunks;
@@ -73,7 +77,8 @@ template <class S> int report(const Instance<S>& instance, const Options& option
   };
   auto chunk_text = [&](const std::vector<int>& c) {
     std::string out = "(";
-    for (std::size_t i = 0; i < c.size(); ++i) out += (i ? ", " : "") + mdp.action_names[static_cast<std::size_t>(c[i])];
+    for (std::size_t i = 0; i < c.size(); ++i)
+      out += (i ? ", " : "") + mdp.action_names[static_cast<std::size_t>(c[i])];
     return out + ")";
   };
   auto names = [&](const std::vector<int>& states) {
@@ -99,10 +104,12 @@ template <class S> int report(const Instance<S>& instance, const Options& option
     json sup = json::array();
     for (int s : a.support) sup.push_back(name(s));
     out["support"] = sup;
-    out["reward_scale"] = {{"rescaled", a.scale.rescaled}, {"offset", value(a.scale.offset)}, {"range", value(a.scale.range)}};
+    out["reward_scale"] = {
+        {"rescaled", a.scale.rescaled}, {"offset", value(a.scale.offset)}, {"range", value(a.scale.range)}};
     if (options.chunks) out["supported_chunks"] = a.supported_chunks;
     out["weak_eps"] = value(a.olc.weak_eps);
-    out["weak_witness"] = {{"state", name(a.olc.weak_state)}, {"h_prime", a.olc.per_state.at(a.olc.weak_state).weak_step}};
+    out["weak_witness"] = {{"state", name(a.olc.weak_state)},
+                           {"h_prime", a.olc.per_state.at(a.olc.weak_state).weak_step}};
     if (options.chunks) {
       const auto& w = a.olc.per_state.at(a.olc.strong_state);
       out["strong_eps"] = value(a.olc.strong_eps);
@@ -155,7 +162,8 @@ template <class S> int report(const Instance<S>& instance, const Options& option
     };
     uncovered["V_ac"] = list(a.v_ac.uncovered);
     uncovered["V_plus_n"] = list(a.v_plus_n.uncovered);
-    if (options.chunks) uncovered["V_plus_ac"] = list(a.v_plus_ac.uncovered), uncovered["V_bullet"] = list(a.v_bullet.uncovered);
+    if (options.chunks)
+      uncovered["V_plus_ac"] = list(a.v_plus_ac.uncovered), uncovered["V_bullet"] = list(a.v_bullet.uncovered);
     out["uncovered_states"] = uncovered;
     json theorems = json::object();
     for (const auto& row : a.theorems) {
@@ -186,7 +194,8 @@ template <class S> int report(const Instance<S>& instance, const Options& option
   text << "  MDP: " << mdp.num_states() << " states, " << mdp.num_actions() << " actions, " << transitions
        << " transitions, gamma = " << show(mdp.gamma) << "\n";
   text << "  chunk length h = " << instance.h << ", n-step length n = " << instance.n << "\n";
-  text << "  data: " << instance.data.components.size() << " component(s); supp(P_D(s_t)) = {" << names(a.support) << "}\n";
+  text << "  data: " << instance.data.components.size() << " component(s); supp(P_D(s_t)) = {" << names(a.support)
+       << "}\n";
   if (options.chunks) text << "  supported (s_t, chunk) pairs: " << a.supported_chunks << "\n";
   if (a.scale.rescaled)
     text << "  rewards lie outside [0, 1]: each bound is applied to r' = (r - " << show(a.scale.offset) << ") / "
@@ -261,9 +270,12 @@ template <class S> int report(const Instance<S>& instance, const Options& option
     text << "    " << (row.lower_bound ? "lower bound " : "bound ") << show(row.bound) << "   actual "
          << show_range(row.actual);
     if (row.witness >= 0) text << " at " << name(row.witness);
-    if (!row.holds) text << "   VIOLATED: a counterexample to the paper";
-    else if (row.hypotheses_hold && row.certain) text << "   holds";
-    else if (row.hypotheses_hold) text << "   holds for some choices at uncovered states, not for all";
+    if (!row.holds)
+      text << "   VIOLATED: a counterexample to the paper";
+    else if (row.hypotheses_hold && row.certain)
+      text << "   holds";
+    else if (row.hypotheses_hold)
+      text << "   holds for some choices at uncovered states, not for all";
     text << "\n";
     if (!row.note.empty()) text << "    note: " << row.note << "\n";
   }
@@ -295,8 +307,9 @@ int main(int argc, char** argv) {
                  "most supported (s_t, chunk) pairs to enumerate (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac); "
                  "past it olc_check stops and says how many it would need")
       ->capture_default_str();
-  app.add_flag("--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
-               "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
+  app.add_flag(
+      "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
+      "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
   app.add_flag("--json", options.json_output, "print one JSON object (olc-report/1) instead of the readable report");
   try {
     app.parse(argc, argv);

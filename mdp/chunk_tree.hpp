@@ -3,16 +3,17 @@
 // chunks that extend it.
 #pragma once
 
-#include "mdp/distributions.hpp"
-
 #include <cstdint>
 #include <limits>
 #include <map>
 #include <vector>
 
+#include "mdp/distributions.hpp"
+
 namespace olc {
 
-template <class S> struct ChunkLeaf {
+template <class S>
+struct ChunkLeaf {
   int start;
   std::vector<int> actions;  // a_{t:t+h}
   S probability;             // P_D(a_{t:t+h} | s_t)
@@ -30,14 +31,16 @@ struct ChunkLimitError : std::runtime_error {
 namespace detail {
 
 // What one component knows at a node of the prefix tree.
-template <class S> struct ComponentFrontier {
+template <class S>
+struct ComponentFrontier {
   int component;
   S lambda;
   std::vector<StateDistribution<S>> forward;  // Markov: alpha_k(x) = P(s_k = x, a_{0:k})
   std::vector<int> members;                   // open-loop chunks / segments consistent with the prefix
 };
 
-template <class S> struct ChunkWalker {
+template <class S>
+struct ChunkWalker {
   const Mdp<S>& mdp;
   const DataDistribution<S>& data;
   int start, h;
@@ -72,8 +75,7 @@ template <class S> struct ChunkWalker {
 
   // The frontier after taking `action` at step k; components that cannot
   // produce it drop out.
-  std::vector<ComponentFrontier<S>> extend(const std::vector<ComponentFrontier<S>>& frontier, int k,
-                                           int action) const {
+  std::vector<ComponentFrontier<S>> extend(const std::vector<ComponentFrontier<S>>& frontier, int k, int action) const {
     std::vector<ComponentFrontier<S>> out;
     for (const auto& f : frontier) {
       const auto& c = data.components[static_cast<std::size_t>(f.component)];
@@ -162,7 +164,8 @@ template <class S> struct ChunkWalker {
       } else {
         S p(0);
         if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
-          for (int i : f.members) p += o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)].probability;
+          for (int i : f.members)
+            p += o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)].probability;
           for (int k = 0; k <= h; ++k)
             for (const auto& [x, q] : leaf.rollout[static_cast<std::size_t>(k)])
               add_to(leaf.joint[static_cast<std::size_t>(k)], x, f.lambda * p * q);
@@ -173,7 +176,8 @@ template <class S> struct ChunkWalker {
             const auto& seg = e.segments[static_cast<std::size_t>(i)];
             S w = f.lambda * seg.weight / total;
             p += seg.weight / total;
-            for (int k = 0; k <= h; ++k) add_to(leaf.joint[static_cast<std::size_t>(k)], seg.states[static_cast<std::size_t>(k)], w);
+            for (int k = 0; k <= h; ++k)
+              add_to(leaf.joint[static_cast<std::size_t>(k)], seg.states[static_cast<std::size_t>(k)], w);
           }
         }
         leaf.probability += f.lambda * p;
@@ -216,7 +220,8 @@ void for_each_supported_chunk(const Mdp<S>& mdp, const DataDistribution<S>& data
 // tree's nodes memoised by what they can still produce (the subset
 // construction), so a count far beyond what could be enumerated is cheap.
 // Saturates at the largest uint64.
-template <class S> std::uint64_t count_supported_chunks(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h) {
+template <class S>
+std::uint64_t count_supported_chunks(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h) {
   detail::ChunkWalker<S> walker{mdp, data, start, h};
   using Key = std::vector<int>;
   std::vector<std::map<Key, std::uint64_t>> memo(static_cast<std::size_t>(h) + 1);

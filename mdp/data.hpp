@@ -2,50 +2,57 @@
 // L = max(h, n) (assumption:data): a mixture of behaviour components.
 #pragma once
 
-#include "mdp/mdp.hpp"
-#include "mdp/scalar.hpp"
-
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "mdp/mdp.hpp"
+#include "mdp/scalar.hpp"
+
 namespace olc {
 
-template <class S> using ActionDistribution = std::vector<std::pair<int, S>>;
+template <class S>
+using ActionDistribution = std::vector<std::pair<int, S>>;
 
 // A Markov policy for one step: per state the action distribution; an empty
 // entry means the policy says nothing there.
-template <class S> struct StepPolicy {
+template <class S>
+struct StepPolicy {
   std::vector<ActionDistribution<S>> at_state;
 };
 
 // Stationary (one step) or indexed by the step k within the segment; step k
 // uses steps[k % steps.size()] (the paper's cycling policies).
-template <class S> struct MarkovBehaviour {
+template <class S>
+struct MarkovBehaviour {
   std::vector<StepPolicy<S>> steps;
   const StepPolicy<S>& at_step(int k) const { return steps[static_cast<std::size_t>(k) % steps.size()]; }
 };
 
-template <class S> struct WeightedChunk {
+template <class S>
+struct WeightedChunk {
   std::vector<int> actions;
   S probability;
 };
 
 // Open-loop: per start state a distribution over whole action sequences of
 // length L, executed blind in T.
-template <class S> struct OpenLoopBehaviour {
+template <class S>
+struct OpenLoopBehaviour {
   std::vector<std::vector<WeightedChunk<S>>> chunks_at;  // indexed by state
 };
 
-template <class S> struct Segment {
+template <class S>
+struct Segment {
   std::vector<int> states;   // L + 1 states
   std::vector<int> actions;  // L actions
   S weight;
 };
 
 // Explicit weighted segments (also what episodes are cut into).
-template <class S> struct EmpiricalBehaviour {
+template <class S>
+struct EmpiricalBehaviour {
   std::vector<Segment<S>> segments;
   std::map<int, std::vector<int>> by_start;  // segment indices by first state
   void index_by_start() {
@@ -54,9 +61,11 @@ template <class S> struct EmpiricalBehaviour {
   }
 };
 
-template <class S> using Behaviour = std::variant<MarkovBehaviour<S>, OpenLoopBehaviour<S>, EmpiricalBehaviour<S>>;
+template <class S>
+using Behaviour = std::variant<MarkovBehaviour<S>, OpenLoopBehaviour<S>, EmpiricalBehaviour<S>>;
 
-template <class S> struct Component {
+template <class S>
+struct Component {
   std::string name;
   std::string json_path;  // where it came from, for error messages
   S weight;
@@ -66,13 +75,15 @@ template <class S> struct Component {
   Behaviour<S> behaviour;
 };
 
-template <class S> struct DataDistribution {
+template <class S>
+struct DataDistribution {
   std::vector<Component<S>> components;
   std::string json_path = "data";
 };
 
 // An MDP together with its data: what olc_check analyses.
-template <class S> struct Instance {
+template <class S>
+struct Instance {
   Mdp<S> mdp;
   int h = 1;  // critic chunk length
   int n = 1;  // n-step backup length
@@ -125,7 +136,8 @@ DataDistribution<To> convert_data(const DataDistribution<From>& in, Convert conv
   return out;
 }
 
-template <class To, class From> Instance<To> convert_instance(const Instance<From>& in) {
+template <class To, class From>
+Instance<To> convert_instance(const Instance<From>& in) {
   auto convert = [](const From& x) { return from_rational<To>(x); };
   Instance<To> out;
   out.mdp = convert_mdp<To>(in.mdp, convert);

@@ -4,38 +4,43 @@
 // without enumerating action chunks.
 #pragma once
 
-#include "mdp/data.hpp"
-
 #include <cstdint>
 #include <map>
-#include <unordered_map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "mdp/data.hpp"
+
 namespace olc {
 
-template <class S> using StateActionDistribution = std::map<std::pair<int, int>, S>;
+template <class S>
+using StateActionDistribution = std::map<std::pair<int, int>, S>;
 
 // Marginals of a segment given its start: state_action[k] = P(s_{t+k}, a_{t+k})
 // for k < length, state[k] = P(s_{t+k}) for k <= length.
-template <class S> struct SegmentMarginals {
+template <class S>
+struct SegmentMarginals {
   std::vector<StateActionDistribution<S>> state_action;
   std::vector<StateDistribution<S>> state;
 };
 
-template <class S> void add_to(std::map<int, S>& d, int key, const S& p) {
+template <class S>
+void add_to(std::map<int, S>& d, int key, const S& p) {
   auto [it, inserted] = d.try_emplace(key, p);
   if (!inserted) it->second += p;
 }
-template <class S, class K> void add_to(std::map<K, S>& d, const K& key, const S& p) {
+template <class S, class K>
+void add_to(std::map<K, S>& d, const K& key, const S& p) {
   auto [it, inserted] = d.try_emplace(key, p);
   if (!inserted) it->second += p;
 }
 
 // D_TV(p || q) = 1/2 sum |p - q|.
-template <class S, class K> S total_variation(const std::map<K, S>& p, const std::map<K, S>& q) {
+template <class S, class K>
+S total_variation(const std::map<K, S>& p, const std::map<K, S>& q) {
   S sum(0);
   auto i = p.begin();
   auto j = q.begin();
@@ -55,20 +60,23 @@ template <class S, class K> S total_variation(const std::map<K, S>& p, const std
   return sum / S(2);
 }
 
-template <class S> S total_mass(const std::map<int, S>& d) {
+template <class S>
+S total_mass(const std::map<int, S>& d) {
   S sum(0);
   for (const auto& [k, p] : d) sum += p;
   return sum;
 }
 
-template <class S> StateDistribution<S> scaled(const StateDistribution<S>& d, const S& factor) {
+template <class S>
+StateDistribution<S> scaled(const StateDistribution<S>& d, const S& factor) {
   StateDistribution<S> out;
   for (const auto& [k, p] : d) out.emplace(k, p * factor);
   return out;
 }
 
 // P_D(s_t) = sum_i w_i mu_i(s_t) / sum_i w_i.
-template <class S> StateDistribution<S> start_distribution(const DataDistribution<S>& data) {
+template <class S>
+StateDistribution<S> start_distribution(const DataDistribution<S>& data) {
   StateDistribution<S> out;
   S total(0);
   for (const auto& c : data.components) total += c.weight;
@@ -78,14 +86,16 @@ template <class S> StateDistribution<S> start_distribution(const DataDistributio
   return out;
 }
 
-template <class S> std::vector<int> support_states(const DataDistribution<S>& data) {
+template <class S>
+std::vector<int> support_states(const DataDistribution<S>& data) {
   std::vector<int> out;
   for (const auto& [s, p] : start_distribution(data)) out.push_back(s);
   return out;
 }
 
 // lambda_i(s) = w_i mu_i(s) / sum_j w_j mu_j(s): the component mixture given s_t.
-template <class S> std::vector<std::pair<int, S>> mixture_given_start(const DataDistribution<S>& data, int start) {
+template <class S>
+std::vector<std::pair<int, S>> mixture_given_start(const DataDistribution<S>& data, int start) {
   std::vector<std::pair<int, S>> out;
   S total(0);
   for (std::size_t i = 0; i < data.components.size(); ++i) {
@@ -101,7 +111,8 @@ template <class S> std::vector<std::pair<int, S>> mixture_given_start(const Data
 
 namespace detail {
 
-template <class S> std::string policy_path(const Component<S>& c, const MarkovBehaviour<S>& b, int k) {
+template <class S>
+std::string policy_path(const Component<S>& c, const MarkovBehaviour<S>& b, int k) {
   if (b.steps.size() == 1) return c.json_path + ".policy";
   return c.json_path + ".policy_steps[" + std::to_string(k % static_cast<int>(b.steps.size())) + "]";
 }
@@ -114,8 +125,8 @@ const ActionDistribution<S>& policy_at(const Mdp<S>& mdp, const Component<S>& c,
     throw InputError(policy_path(c, b, k) + "." + mdp.state_names[static_cast<std::size_t>(state)],
                      "component '" + c.name + "' has no action distribution at state '" +
                          mdp.state_names[static_cast<std::size_t>(state)] + "', which its data reaches at step " +
-                         std::to_string(k) + " from start state '" +
-                         mdp.state_names[static_cast<std::size_t>(start)] + "'");
+                         std::to_string(k) + " from start state '" + mdp.state_names[static_cast<std::size_t>(start)] +
+                         "'");
   return row;
 }
 
@@ -142,13 +153,15 @@ StateDistribution<S> step_blind(const Mdp<S>& mdp, const StateDistribution<S>& d
   return next;
 }
 
-template <class S> const std::vector<int>& segments_from(const EmpiricalBehaviour<S>& b, int start) {
+template <class S>
+const std::vector<int>& segments_from(const EmpiricalBehaviour<S>& b, int start) {
   static const std::vector<int> none;
   auto it = b.by_start.find(start);
   return it == b.by_start.end() ? none : it->second;
 }
 
-template <class S> S segment_weight_from(const EmpiricalBehaviour<S>& b, int start) {
+template <class S>
+S segment_weight_from(const EmpiricalBehaviour<S>& b, int start) {
   S total(0);
   for (int i : segments_from(b, start)) total += b.segments[static_cast<std::size_t>(i)].weight;
   return total;
@@ -255,7 +268,9 @@ SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Compo
   m.state_action.resize(static_cast<std::size_t>(h));
   m.state.resize(static_cast<std::size_t>(h) + 1);
   // Hash maps keyed by (x << 32 | y): the pair sets are the hot loop at scale.
-  auto key = [](int x, int y) { return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y); };
+  auto key = [](int x, int y) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+  };
   std::unordered_map<std::uint64_t, S> pair{{key(start, start), S(1)}};
   m.state[0][start] = S(1);
   for (int k = 0; k < h; ++k) {
@@ -270,7 +285,8 @@ SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Compo
         if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);
         state_action[key(y, a)] += pq;
         if (k + 1 == h) {  // the last step needs only the law of y: no pairs
-          for (const auto& ty : mdp.next(y, a)) add_to(m.state[static_cast<std::size_t>(h)], ty.next, pq * ty.probability);
+          for (const auto& ty : mdp.next(y, a))
+            add_to(m.state[static_cast<std::size_t>(h)], ty.next, pq * ty.probability);
           continue;
         }
         for (const auto& tx : mdp.next(x, a)) {
@@ -280,15 +296,18 @@ SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Compo
       }
     }
     for (const auto& [ya, p] : state_action)
-      m.state_action[static_cast<std::size_t>(k)].emplace(std::pair{static_cast<int>(ya >> 32), static_cast<int>(ya & 0xffffffffu)}, p);
+      m.state_action[static_cast<std::size_t>(k)].emplace(
+          std::pair{static_cast<int>(ya >> 32), static_cast<int>(ya & 0xffffffffu)}, p);
     pair = std::move(next);
     if (k + 1 < h)
-      for (const auto& [xy, p] : pair) add_to(m.state[static_cast<std::size_t>(k) + 1], static_cast<int>(xy & 0xffffffffu), p);
+      for (const auto& [xy, p] : pair)
+        add_to(m.state[static_cast<std::size_t>(k) + 1], static_cast<int>(xy & 0xffffffffu), p);
   }
   return m;
 }
 
-template <class S> void accumulate(SegmentMarginals<S>& into, const SegmentMarginals<S>& m, const S& weight) {
+template <class S>
+void accumulate(SegmentMarginals<S>& into, const SegmentMarginals<S>& m, const S& weight) {
   if (into.state.empty()) {
     into.state_action.resize(m.state_action.size());
     into.state.resize(m.state.size());

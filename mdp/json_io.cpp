@@ -1,9 +1,8 @@
 #include "mdp/json_io.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -92,8 +91,9 @@ class Reader {
 
   Instance<Rational> read(const json& root) {
     expect_object(root, "$");
-    allowed_keys(root, "", {"format", "name", "description", "gamma", "h", "n", "states", "actions", "transitions",
-                            "rewards", "data", "data_star"});
+    allowed_keys(root, "",
+                 {"format", "name", "description", "gamma", "h", "n", "states", "actions", "transitions", "rewards",
+                  "data", "data_star"});
     if (root.contains("format") && root["format"] != "olc-mdp/1")
       throw InputError("format", "unknown format " + root["format"].dump() + "; this version reads \"olc-mdp/1\"");
     Instance<Rational> instance;
@@ -106,9 +106,11 @@ class Reader {
     if (mdp.gamma < 0 || mdp.gamma >= 1)
       throw InputError("gamma", "gamma must be in [0, 1), got " + to_text(mdp.gamma));
     instance.h = whole_number(required(root, "h", ""), "h");
-    if (instance.h < 1) throw InputError("h", "the chunk length h must be at least 1, got " + std::to_string(instance.h));
+    if (instance.h < 1)
+      throw InputError("h", "the chunk length h must be at least 1, got " + std::to_string(instance.h));
     instance.n = root.contains("n") ? whole_number(root["n"], "n") : instance.h;
-    if (instance.n < 1) throw InputError("n", "the n-step length n must be at least 1, got " + std::to_string(instance.n));
+    if (instance.n < 1)
+      throw InputError("n", "the n-step length n must be at least 1, got " + std::to_string(instance.n));
     length_ = instance.segment_length();
     read_transitions(required(root, "transitions", ""), mdp);
     if (root.contains("rewards")) read_rewards(root["rewards"], mdp);
@@ -124,7 +126,9 @@ class Reader {
   int length_ = 1;
   const Mdp<Rational>* mdp_ = nullptr;
 
-  static std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
   static std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
   static void expect_object(const json& j, const std::string& path) {
@@ -151,9 +155,13 @@ class Reader {
 
   static Rational number(const json& j, const std::string& path) {
     std::string text;
-    if (j.is_number_integer()) text = j.dump();
-    else if (j.is_string()) text = j.get<std::string>();
-    else throw InputError(path, "expected a number (or a string like \"1/3\" or \"0.1\"), got " + std::string(j.type_name()));
+    if (j.is_number_integer())
+      text = j.dump();
+    else if (j.is_string())
+      text = j.get<std::string>();
+    else
+      throw InputError(path,
+                       "expected a number (or a string like \"1/3\" or \"0.1\"), got " + std::string(j.type_name()));
     auto q = parse_rational(text);
     if (!q) throw InputError(path, "\"" + text + "\" is not a finite number (write p/q, a decimal, or an integer)");
     return *q;
@@ -166,7 +174,8 @@ class Reader {
   }
   static bool flag(const json& object, const std::string& key, const std::string& path, bool fallback) {
     if (!object.contains(key)) return fallback;
-    if (!object[key].is_boolean()) throw InputError(join(path, key), "expected true or false, got " + object[key].dump());
+    if (!object[key].is_boolean())
+      throw InputError(join(path, key), "expected true or false, got " + object[key].dump());
     return object[key].get<bool>();
   }
 
@@ -192,7 +201,8 @@ class Reader {
   }
   int action(const std::string& name, const std::string& path) const {
     auto it = action_index_.find(name);
-    if (it == action_index_.end()) throw InputError(path, "unknown action " + in_quotes(name) + " (not in \"actions\")");
+    if (it == action_index_.end())
+      throw InputError(path, "unknown action " + in_quotes(name) + " (not in \"actions\")");
     return it->second;
   }
   int state(const json& j, const std::string& path) const {
@@ -213,13 +223,15 @@ class Reader {
   void check_sum(const Rational& sum, const std::string& path, const std::string& what) const {
     if (abs_value(sum - 1) > options_.sum_tolerance)
       throw InputError(path, what + " sum to " + to_text(sum) + " (" + to_text(to_double(sum)) + "), not 1" +
-                                 (options_.sum_tolerance == 0 ? std::string(" (exact mode: sums must be exactly 1)")
-                                                              : " (tolerance " + short_number(to_double(options_.sum_tolerance)) + ")"));
+                                 (options_.sum_tolerance == 0
+                                      ? std::string(" (exact mode: sums must be exactly 1)")
+                                      : " (tolerance " + short_number(to_double(options_.sum_tolerance)) + ")"));
   }
 
   // {name: probability}, summing to 1.
   template <class Index>
-  std::map<int, Rational> distribution(const json& j, const std::string& path, Index index, const std::string& what) const {
+  std::map<int, Rational> distribution(const json& j, const std::string& path, Index index,
+                                       const std::string& what) const {
     expect_object(j, path);
     std::map<int, Rational> out;
     Rational sum(0);
@@ -280,13 +292,15 @@ class Reader {
 
   ActionDistribution<Rational> action_distribution(const json& j, const std::string& path, int x) const {
     auto d = distribution(
-        j, path, [&](const std::string& name, const std::string& p) { return action(name, p); }, "action probabilities");
+        j, path, [&](const std::string& name, const std::string& p) { return action(name, p); },
+        "action probabilities");
     ActionDistribution<Rational> out;
     for (const auto& [u, p] : d) {
       if (!mdp_->available(x, u))
         throw InputError(join(path, mdp_->action_names[static_cast<std::size_t>(u)]),
                          "the policy uses action " + in_quotes(mdp_->action_names[static_cast<std::size_t>(u)]) +
-                             ", which is unavailable at state " + in_quotes(mdp_->state_names[static_cast<std::size_t>(x)]));
+                             ", which is unavailable at state " +
+                             in_quotes(mdp_->state_names[static_cast<std::size_t>(x)]));
       out.push_back({u, p});
     }
     return out;
@@ -327,19 +341,21 @@ class Reader {
                                  std::to_string(seg.actions.size()) + " actions; it needs one state more than actions");
     std::size_t need = static_cast<std::size_t>(length_);
     if (episode ? seg.actions.size() < need : seg.actions.size() != need)
-      throw InputError(join(path, "actions"),
-                       std::string(episode ? "episode" : "segment") + " has " + std::to_string(seg.actions.size()) +
-                           " actions; " + (episode ? "at least " : "exactly ") + std::to_string(need) +
-                           " are needed (max(h, n) = " + std::to_string(need) + ")");
+      throw InputError(join(path, "actions"), std::string(episode ? "episode" : "segment") + " has " +
+                                                  std::to_string(seg.actions.size()) + " actions; " +
+                                                  (episode ? "at least " : "exactly ") + std::to_string(need) +
+                                                  " are needed (max(h, n) = " + std::to_string(need) + ")");
     for (std::size_t k = 0; k < seg.actions.size(); ++k) {
       int x = seg.states[k], u = seg.actions[k], y = seg.states[k + 1];
       std::string sp = at(join(path, "actions"), k);
       if (!mdp_->available(x, u))
         throw InputError(sp, "action " + in_quotes(mdp_->action_names[static_cast<std::size_t>(u)]) +
-                                 " is unavailable at state " + in_quotes(mdp_->state_names[static_cast<std::size_t>(x)]));
+                                 " is unavailable at state " +
+                                 in_quotes(mdp_->state_names[static_cast<std::size_t>(x)]));
       if (mdp_->transition_probability(x, u, y) == 0)
-        throw InputError(sp, "step " + std::to_string(k) + " goes " + in_quotes(mdp_->state_names[static_cast<std::size_t>(x)]) +
-                                 " --" + mdp_->action_names[static_cast<std::size_t>(u)] + "--> " +
+        throw InputError(sp, "step " + std::to_string(k) + " goes " +
+                                 in_quotes(mdp_->state_names[static_cast<std::size_t>(x)]) + " --" +
+                                 mdp_->action_names[static_cast<std::size_t>(u)] + "--> " +
                                  in_quotes(mdp_->state_names[static_cast<std::size_t>(y)]) +
                                  ", which has probability 0 under T (assumption:data: data obeys the dynamics)");
     }
@@ -368,8 +384,7 @@ class Reader {
   DataDistribution<Rational> read_data(const json& j, const std::string& path) const {
     expect_object(j, path);
     allowed_keys(j, path, {"components", "segments", "episodes"});
-    if (j.size() != 1)
-      throw InputError(path, "needs exactly one of \"components\", \"segments\", \"episodes\"");
+    if (j.size() != 1) throw InputError(path, "needs exactly one of \"components\", \"segments\", \"episodes\"");
     DataDistribution<Rational> data;
     data.json_path = path;
     if (j.contains("segments") || j.contains("episodes")) {
@@ -388,13 +403,16 @@ class Reader {
         // Sliding window: every start t with t + L <= length of the episode.
         for (std::size_t t = 0; t + static_cast<std::size_t>(length_) <= seq.actions.size(); ++t) {
           Segment<Rational> cut;
-          cut.states.assign(seq.states.begin() + static_cast<long>(t), seq.states.begin() + static_cast<long>(t) + length_ + 1);
-          cut.actions.assign(seq.actions.begin() + static_cast<long>(t), seq.actions.begin() + static_cast<long>(t) + length_);
+          cut.states.assign(seq.states.begin() + static_cast<long>(t),
+                            seq.states.begin() + static_cast<long>(t) + length_ + 1);
+          cut.actions.assign(seq.actions.begin() + static_cast<long>(t),
+                             seq.actions.begin() + static_cast<long>(t) + length_);
           cut.weight = seq.weight;
           segments.push_back(std::move(cut));
         }
       }
-      data.components.push_back(empirical_component(std::move(segments), list_path, episodes ? "episodes" : "segments"));
+      data.components.push_back(
+          empirical_component(std::move(segments), list_path, episodes ? "episodes" : "segments"));
       return data;
     }
     const json& list = j["components"];
@@ -415,7 +433,8 @@ class Reader {
     allowed_keys(j, path, {"name", "weight", "start", "optimal", "open_loop", "policy", "policy_steps", "chunks"});
     Component<Rational> c;
     c.json_path = path;
-    c.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : "component " + std::to_string(index);
+    c.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>()
+                                                         : "component " + std::to_string(index);
     c.weight = probability(required(j, "weight", path), join(path, "weight"));
     c.start = distribution(
         required(j, "start", path), join(path, "start"),
@@ -424,12 +443,14 @@ class Reader {
     int kinds = static_cast<int>(j.contains("policy")) + static_cast<int>(j.contains("policy_steps")) +
                 static_cast<int>(j.contains("chunks"));
     if (kinds != 1)
-      throw InputError(path, "a component needs exactly one of \"policy\" (stationary), \"policy_steps\" (indexed by "
-                             "the step in the segment) or \"chunks\" (open-loop)");
+      throw InputError(path,
+                       "a component needs exactly one of \"policy\" (stationary), \"policy_steps\" (indexed by "
+                       "the step in the segment) or \"chunks\" (open-loop)");
     if (j.contains("chunks")) {
       c.open_loop = flag(j, "open_loop", path, true);
       if (!c.open_loop)
-        throw InputError(join(path, "open_loop"), "a component given by \"chunks\" is open-loop; drop \"open_loop\": false");
+        throw InputError(join(path, "open_loop"),
+                         "a component given by \"chunks\" is open-loop; drop \"open_loop\": false");
       c.behaviour = open_loop_behaviour(j["chunks"], join(path, "chunks"), c.start);
     } else {
       c.open_loop = flag(j, "open_loop", path, false);
@@ -491,8 +512,10 @@ class Reader {
 std::pair<int, int> line_and_column(const std::string& text, std::size_t byte) {
   int line = 1, column = 1;
   for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line, column = 1;
-    else ++column;
+    if (text[i] == '\n')
+      ++line, column = 1;
+    else
+      ++column;
   }
   return {line, column};
 }
@@ -506,8 +529,8 @@ Instance<Rational> read_instance_string(const std::string& text, const ReadOptio
     auto [line, column] = line_and_column(text, builder.error_position);
     std::string message = builder.error;
     if (auto pos = message.find("parse error"); pos != std::string::npos) message = message.substr(pos);
-    throw InputError("$", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) +
-                              ": " + message);
+    throw InputError(
+        "$", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + message);
   }
   Reader reader(options);
   return reader.read(builder.root);
@@ -538,7 +561,8 @@ nlohmann::ordered_json data_json(const Mdp<Rational>& mdp, const DataDistributio
     for (int a : seq) out.push_back(action(a));
     return out;
   };
-  if (data.components.size() == 1 && std::holds_alternative<EmpiricalBehaviour<Rational>>(data.components[0].behaviour)) {
+  if (data.components.size() == 1 &&
+      std::holds_alternative<EmpiricalBehaviour<Rational>>(data.components[0].behaviour)) {
     ojson segments = ojson::array();
     for (const auto& seg : std::get<EmpiricalBehaviour<Rational>>(data.components[0].behaviour).segments) {
       ojson states = ojson::array();
@@ -611,7 +635,8 @@ std::string write_instance_json(const Instance<Rational>& instance) {
     for (int a = 0; a < mdp.num_actions(); ++a) {
       if (!mdp.available(s, a)) continue;
       ojson next = ojson::object();
-      for (const auto& t : mdp.next(s, a)) next[mdp.state_names[static_cast<std::size_t>(t.next)]] = to_text(t.probability);
+      for (const auto& t : mdp.next(s, a))
+        next[mdp.state_names[static_cast<std::size_t>(t.next)]] = to_text(t.probability);
       row[mdp.action_names[static_cast<std::size_t>(a)]] = next;
       if (mdp.reward(s, a) != 0) reward_row[mdp.action_names[static_cast<std::size_t>(a)]] = to_text(mdp.reward(s, a));
     }

@@ -1,10 +1,10 @@
 // Reading an instance from the olc-mdp/1 JSON format (docs/input-format.md).
 #pragma once
 
-#include "mdp/data.hpp"
-
 #include <istream>
 #include <string>
+
+#include "mdp/data.hpp"
 
 namespace olc {
 

@@ -14,18 +14,20 @@ namespace olc {
 // "data.components[1].policy.X2"), `what()` says what is wrong.
 struct InputError : std::runtime_error {
   std::string path;
-  InputError(std::string where, const std::string& message)
-      : std::runtime_error(message), path(std::move(where)) {}
+  InputError(std::string where, const std::string& message) : std::runtime_error(message), path(std::move(where)) {}
 };
 
-template <class S> using StateDistribution = std::map<int, S>;
+template <class S>
+using StateDistribution = std::map<int, S>;
 
-template <class S> struct Transition {
+template <class S>
+struct Transition {
   int next;
   S probability;
 };
 
-template <class S> struct Mdp {
+template <class S>
+struct Mdp {
   std::vector<std::string> state_names, action_names;
   // T and r indexed by state * num_actions() + action; empty row = unavailable.
   std::vector<std::vector<Transition<S>>> transitions;
@@ -38,9 +40,7 @@ template <class S> struct Mdp {
     return static_cast<std::size_t>(state) * action_names.size() + static_cast<std::size_t>(action);
   }
   bool available(int state, int action) const { return !transitions[index(state, action)].empty(); }
-  const std::vector<Transition<S>>& next(int state, int action) const {
-    return transitions[index(state, action)];
-  }
+  const std::vector<Transition<S>>& next(int state, int action) const { return transitions[index(state, action)]; }
   const S& reward(int state, int action) const { return rewards[index(state, action)]; }
   S transition_probability(int state, int action, int next_state) const {
     for (const auto& t : next(state, action))
@@ -51,7 +51,8 @@ template <class S> struct Mdp {
 
 // Builds an MDP whose names are "0", "1", ...: constructions and random
 // instances fill transitions and rewards with set_transition / set_reward.
-template <class S> Mdp<S> make_mdp(std::vector<std::string> states, std::vector<std::string> actions, S gamma) {
+template <class S>
+Mdp<S> make_mdp(std::vector<std::string> states, std::vector<std::string> actions, S gamma) {
   Mdp<S> mdp;
   mdp.state_names = std::move(states);
   mdp.action_names = std::move(actions);
@@ -63,7 +64,8 @@ template <class S> Mdp<S> make_mdp(std::vector<std::string> states, std::vector<
 
 // Adds p to T(next_state | state, action); a zero p adds nothing (the row
 // stays empty, i.e. unavailable, until some positive probability is set).
-template <class S> void set_transition(Mdp<S>& mdp, int state, int action, int next_state, const S& p) {
+template <class S>
+void set_transition(Mdp<S>& mdp, int state, int action, int next_state, const S& p) {
   if (p == S(0)) return;
   auto& row = mdp.transitions[mdp.index(state, action)];
   for (auto& t : row)
@@ -74,11 +76,13 @@ template <class S> void set_transition(Mdp<S>& mdp, int state, int action, int n
   row.push_back({next_state, p});
 }
 
-template <class S> void set_reward(Mdp<S>& mdp, int state, int action, const S& r) {
+template <class S>
+void set_reward(Mdp<S>& mdp, int state, int action, const S& r) {
   mdp.rewards[mdp.index(state, action)] = r;
 }
 
-template <class To, class From, class Convert> Mdp<To> convert_mdp(const Mdp<From>& in, Convert convert) {
+template <class To, class From, class Convert>
+Mdp<To> convert_mdp(const Mdp<From>& in, Convert convert) {
   Mdp<To> out;
   out.state_names = in.state_names;
   out.action_names = in.action_names;

@@ -3,12 +3,12 @@
 // exception (an InputError, say) is rethrown in the caller.
 #pragma once
 
-#include "mdp/scalar.hpp"
-
 #include <cstdlib>
 #include <future>
 #include <thread>
 #include <vector>
+
+#include "mdp/scalar.hpp"
 
 namespace olc {
 
@@ -24,7 +24,8 @@ inline unsigned worker_threads() {
 
 // fn(i) for i in [0, n). MPFR runs sequentially: its default precision is
 // per-thread state.
-template <class S, class F> auto parallel_map(std::size_t n, F fn) -> std::vector<decltype(fn(std::size_t{}))> {
+template <class S, class F>
+auto parallel_map(std::size_t n, F fn) -> std::vector<decltype(fn(std::size_t{}))> {
   using R = decltype(fn(std::size_t{}));
   std::vector<R> out(n);
   unsigned threads = std::is_same_v<S, Mpfr> ? 1u : worker_threads();

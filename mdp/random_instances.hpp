@@ -2,10 +2,11 @@
 // over random instances (the same generator for both).
 #pragma once
 
-#include "mdp/data.hpp"
-
+#include <algorithm>
 #include <random>
 #include <string>
+
+#include "mdp/data.hpp"
 
 namespace olc::random {
 
@@ -22,7 +23,8 @@ struct RandomInstanceOptions {
 inline std::vector<std::pair<int, Rational>> random_distribution(std::mt19937_64& rng, std::vector<int> support,
                                                                  int denominator) {
   std::shuffle(support.begin(), support.end(), rng);
-  std::uniform_int_distribution<std::size_t> size(1, support.size());
+  // At most `denominator` outcomes, each with probability >= 1/denominator.
+  std::uniform_int_distribution<std::size_t> size(1, std::min(support.size(), static_cast<std::size_t>(denominator)));
   support.resize(size(rng));
   std::vector<int> counts(support.size(), 1);
   int left = denominator - static_cast<int>(support.size());
@@ -54,7 +56,8 @@ inline Instance<Rational> random_instance(std::uint64_t seed, const RandomInstan
   instance.mdp = make_mdp<Rational>(states, actions, Rational(uniform(0, 19), 20));
   for (int s = 0; s < S; ++s)
     for (int a = 0; a < A; ++a) {
-      for (const auto& [t, p] : random_distribution(rng, range(S), o.denominator)) set_transition(instance.mdp, s, a, t, p);
+      for (const auto& [t, p] : random_distribution(rng, range(S), o.denominator))
+        set_transition(instance.mdp, s, a, t, p);
       set_reward(instance.mdp, s, a, Rational(uniform(0, 4), 4));
     }
   const int components = uniform(1, o.max_components);

@@ -5,7 +5,6 @@
 
 #include <boost/multiprecision/gmp.hpp>
 #include <boost/multiprecision/mpfr.hpp>
-
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -14,10 +13,8 @@
 namespace olc {
 
 // Expression templates off: generic code (and Eigen) may then use `auto`.
-using Rational = boost::multiprecision::number<boost::multiprecision::gmp_rational,
-                                               boost::multiprecision::et_off>;
-using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<0>,
-                                           boost::multiprecision::et_off>;
+using Rational = boost::multiprecision::number<boost::multiprecision::gmp_rational, boost::multiprecision::et_off>;
+using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<0>, boost::multiprecision::et_off>;
 
 enum class ScalarKind { exact, mpfr, floating };
 
@@ -25,14 +22,25 @@ enum class ScalarKind { exact, mpfr, floating };
 // (including inf, nan and a zero denominator).
 std::optional<Rational> parse_rational(const std::string& text);
 
-template <class S> S from_rational(const Rational& q);
-template <> inline Rational from_rational<Rational>(const Rational& q) { return q; }
-template <> inline double from_rational<double>(const Rational& q) { return q.convert_to<double>(); }
-template <> inline Mpfr from_rational<Mpfr>(const Rational& q) {
+template <class S>
+S from_rational(const Rational& q);
+template <>
+inline Rational from_rational<Rational>(const Rational& q) {
+  return q;
+}
+template <>
+inline double from_rational<double>(const Rational& q) {
+  return q.convert_to<double>();
+}
+template <>
+inline Mpfr from_rational<Mpfr>(const Rational& q) {
   return Mpfr(boost::multiprecision::numerator(q)) / Mpfr(boost::multiprecision::denominator(q));
 }
 
-template <class S> constexpr bool is_exact() { return std::is_same_v<S, Rational>; }
+template <class S>
+constexpr bool is_exact() {
+  return std::is_same_v<S, Rational>;
+}
 
 // Exact text: "p/q" for rationals, all significant digits for floats.
 std::string to_text(const Rational& x);
@@ -48,7 +56,8 @@ inline Mpfr abs_value(const Mpfr& x) { return boost::multiprecision::abs(x); }
 inline double abs_value(double x) { return std::fabs(x); }
 
 // gamma^k by repeated multiplication (exact for rationals).
-template <class S> S power(const S& base, int k) {
+template <class S>
+S power(const S& base, int k) {
   S result(1);
   for (int i = 0; i < k; ++i) result *= base;
   return result;

@@ -1,17 +1,18 @@
 // Checks that need the data distribution itself, not only the text.
 #pragma once
 
+#include <string>
+
 #include "mdp/distributions.hpp"
 #include "mdp/parallel.hpp"
-
-#include <string>
 
 namespace olc {
 
 // The theory needs every s_{t+h} the data reaches to be a start state again
 // (so that V-hat(s_{t+h}) is defined): throws naming the states that are not.
 // Computing P_D(s_{t+h} | s_t) also surfaces a policy silent at a reached state.
-template <class S> void check_support_closed(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
+template <class S>
+void check_support_closed(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
   auto starts = start_distribution(data);
   std::map<int, int> outside;  // reached state -> a start state that reaches it
   const auto support = support_states(data);

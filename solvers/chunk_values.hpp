@@ -69,7 +69,8 @@ std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution
     detail::require_inside(mdp, data, starts, support[i], m.state[static_cast<std::size_t>(h)], h, "Vhat_ac");
     return Option<S>{detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])};
   });
-  for (std::size_t i = 0; i < support.size(); ++i) model.options[static_cast<std::size_t>(support[i])].push_back(options[i]);
+  for (std::size_t i = 0; i < support.size(); ++i)
+    model.options[static_cast<std::size_t>(support[i])].push_back(options[i]);
   return detail::restrict_to(solve_semi_mdp(model, true).value, starts);
 }
 

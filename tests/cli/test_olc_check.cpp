@@ -1,15 +1,14 @@
 // olc_check end to end: exit codes, messages, and the JSON report.
-#include "support/instances.hpp"
-
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "support/instances.hpp"
 
 namespace {
 
@@ -28,8 +27,8 @@ std::string slurp(const std::filesystem::path& p) {
 Run run_olc_check(const std::string& args) {
   auto dir = std::filesystem::temp_directory_path() / ("olc_check_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  std::string command = std::string(OLC_CHECK_BINARY) + " " + args + " > " + (dir / "out").string() + " 2> " +
-                        (dir / "err").string();
+  std::string command =
+      std::string(OLC_CHECK_BINARY) + " " + args + " > " + (dir / "out").string() + " 2> " + (dir / "err").string();
   int status = std::system(command.c_str());
   return {WEXITSTATUS(status), slurp(dir / "out"), slurp(dir / "err")};
 }
@@ -55,7 +54,8 @@ std::string fork_with_policy(const std::string& policy) {
 
 std::string one_state(const std::string& gamma, const std::string& h, const std::string& reward) {
   return R"({"gamma": )" + gamma + R"(, "h": )" + h + R"(, "states": ["s"], "actions": ["a"],
-      "transitions": {"s": {"a": {"s": 1}}}, "rewards": {"s": {"a": )" + reward + R"(}},
+      "transitions": {"s": {"a": {"s": 1}}}, "rewards": {"s": {"a": )" +
+         reward + R"(}},
       "data": {"components": [{"weight": 1, "start": {"s": 1}, "policy": {"s": {"a": 1}}}]}})";
 }
 
@@ -126,9 +126,13 @@ TEST(OlcCheckErrors, DoubleModeToleranceIsStated) {
   EXPECT_NE(run.err.find("tolerance 1e-09"), std::string::npos) << run.err;
 }
 
-TEST(OlcCheckErrors, RewardNotFinite) { expect_rejected(one_state("0.5", "1", "\"nan\""), "rewards.s.a", "not a finite number"); }
+TEST(OlcCheckErrors, RewardNotFinite) {
+  expect_rejected(one_state("0.5", "1", "\"nan\""), "rewards.s.a", "not a finite number");
+}
 
-TEST(OlcCheckErrors, GammaOutsideRange) { expect_rejected(one_state("1", "1", "0"), "gamma", "gamma must be in [0, 1)"); }
+TEST(OlcCheckErrors, GammaOutsideRange) {
+  expect_rejected(one_state("1", "1", "0"), "gamma", "gamma must be in [0, 1)");
+}
 
 TEST(OlcCheckErrors, ChunkLengthBelowOne) { expect_rejected(one_state("0.5", "0", "0"), "h", "at least 1"); }
 

@@ -1,9 +1,9 @@
+#include <gtest/gtest.h>
+
 #include "mdp/chunk_tree.hpp"
 #include "mdp/json_io.hpp"
 #include "support/instances.hpp"
 #include "support/random_instances.hpp"
-
-#include <gtest/gtest.h>
 
 using namespace olc;
 
@@ -112,7 +112,8 @@ TEST(DistributionsProperty, RecursionsAgreeWithChunkEnumeration) {
           for (const auto& [x, p] : leaf.joint[k]) add_to(data_state[k], x, p);
           for (const auto& [y, p] : leaf.rollout[k]) add_to(open_state[k], y, leaf.probability * p);
           if (k < h)
-            for (const auto& [y, p] : leaf.rollout[k]) add_to(open_sa[k], std::pair{y, leaf.actions[k]}, leaf.probability * p);
+            for (const auto& [y, p] : leaf.rollout[k])
+              add_to(open_sa[k], std::pair{y, leaf.actions[k]}, leaf.probability * p);
         }
       });
       EXPECT_EQ(total, Rational(1)) << "seed " << seed;

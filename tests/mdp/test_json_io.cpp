@@ -1,8 +1,8 @@
+#include <gtest/gtest.h>
+
 #include "mdp/distributions.hpp"
 #include "mdp/json_io.hpp"
 #include "support/instances.hpp"
-
-#include <gtest/gtest.h>
 
 using namespace olc;
 
@@ -27,7 +27,7 @@ TEST(ReadInstance, ReadsTheForkMdp) {
   EXPECT_EQ(mdp.num_actions(), 2);
   EXPECT_EQ(mdp.gamma, Rational(9, 10));
   EXPECT_EQ(instance.h, 2);
-  EXPECT_EQ(instance.n, 2);  // n defaults to h
+  EXPECT_EQ(instance.n, 2);                                        // n defaults to h
   EXPECT_EQ(mdp.transition_probability(0, 1, 2), Rational(1, 2));  // "0.5" is exactly 1/2
   EXPECT_EQ(mdp.reward(1, 0), Rational(1));
   EXPECT_EQ(mdp.reward(2, 0), Rational(1, 4));

@@ -1,6 +1,6 @@
-#include "mdp/scalar.hpp"
-
 #include <gtest/gtest.h>
+
+#include "mdp/scalar.hpp"
 
 using olc::parse_rational;
 using olc::Rational;

@@ -1,9 +1,9 @@
 // The analysis behind olc_check: the theorem panel and reward rescaling.
+#include <gtest/gtest.h>
+
 #include "mdp/json_io.hpp"
 #include "properties/analysis.hpp"
 #include "support/instances.hpp"
-
-#include <gtest/gtest.h>
 
 using namespace olc;
 

@@ -1,10 +1,10 @@
+#include <gtest/gtest.h>
+
 #include "constructions/thm_bcvbiastight.hpp"
 #include "mdp/json_io.hpp"
 #include "properties/olc.hpp"
 #include "support/instances.hpp"
 #include "support/random_instances.hpp"
-
-#include <gtest/gtest.h>
 
 using namespace olc;
 

@@ -19,7 +19,8 @@ inline std::string fork_mdp(const std::string& data) {
       "C": {"u": {"A": 1}, "v": {"A": 1}}
     },
     "rewards": {"B": {"u": 1}, "C": {"u": "0.25"}},
-    "data": )" + data + "}";
+    "data": )" +
+         data + "}";
 }
 
 inline const char* fork_components = R"({"components": [

@@ -4,8 +4,8 @@
 #include "mdp/random_instances.hpp"
 
 namespace olc::test {
-using random::random_instance;
 using random::random_distribution;
-using random::range;
+using random::random_instance;
 using random::RandomInstanceOptions;
+using random::range;
 }  // namespace olc::test
