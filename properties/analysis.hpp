@@ -3,6 +3,12 @@
 // (bound beside actual). olc_check prints it; tests and sweeps use it too.
 #pragma once
 
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "mdp/validate.hpp"
 #include "properties/bounds.hpp"
 #include "properties/data_star.hpp"
@@ -14,23 +20,19 @@
 #include "properties/variability.hpp"
 #include "solvers/chunk_values.hpp"
 
-#include <functional>
-#include <map>
-#include <optional>
-#include <string>
-#include <vector>
-
 namespace olc {
 
 // The paper assumes r in [0, 1]. Other rewards are mapped by
 // r' = (r - offset) / range; every value difference then scales by `range`,
 // so each bound is evaluated on the rescaled constants and multiplied back.
-template <class S> struct RewardScale {
+template <class S>
+struct RewardScale {
   S offset{0}, range{1};
   bool rescaled = false;
 };
 
-template <class S> RewardScale<S> reward_scale(const Mdp<S>& mdp) {
+template <class S>
+RewardScale<S> reward_scale(const Mdp<S>& mdp) {
   bool first = true;
   S lo(0), hi(0);
   for (int s = 0; s < mdp.num_states(); ++s)
@@ -45,22 +47,24 @@ template <class S> RewardScale<S> reward_scale(const Mdp<S>& mdp) {
   return {lo, hi - lo, true};
 }
 
-template <class S> struct ValueRange {
+template <class S>
+struct ValueRange {
   S lo, hi;
 };
 
-template <class S> struct TheoremRow {
+template <class S>
+struct TheoremRow {
   std::string label;
   std::string statement;
   bool lower_bound = false;  // thm:compare bounds its quantity from below
   bool evaluated = false;    // false: a quantity it needs is missing (see note)
   bool hypotheses_hold = false;
-  std::string hypotheses;  // what was computed, in words
-  S bound{0};              // in the user's reward units
+  std::string hypotheses;            // what was computed, in words
+  S bound{0};                        // in the user's reward units
   ValueRange<S> actual{S(0), S(0)};  // worst state; an interval where execution has free choices
   int witness = -1;
-  bool holds = true;  // false only when the hypotheses hold and the whole interval breaks the bound
-  bool certain = true;  // the whole interval meets the bound (else it depends on uncovered choices)
+  bool holds = true;           // false only when the hypotheses hold and the whole interval breaks the bound
+  bool certain = true;         // the whole interval meets the bound (else it depends on uncovered choices)
   bool informational = false;  // a tightness result: shows what the instance attains, no verdict
   std::string note;
 };
@@ -73,7 +77,8 @@ struct AnalysisOptions {
   std::map<std::string, double> bound_factor_for_tests;
 };
 
-template <class S> struct Analysis {
+template <class S>
+struct Analysis {
   const Instance<S>* instance = nullptr;
   RewardScale<S> scale;
   std::vector<int> support;
@@ -93,7 +98,7 @@ template <class S> struct Analysis {
   NStepFixedPoint<S> nstep;
   ExecutedValue<S> v_plus_n;
   Determinism<S> determinism;
-  Suboptimality<S> suboptimality;  // delta_n, delta~_n of D for n = instance.n
+  Suboptimality<S> suboptimality;           // delta_n, delta~_n of D for n = instance.n
   LocalVariability<S> local_variability;    // theta_L (def:opt-var given s_t, a_t, per component)
   GlobalVariability<S> global_variability;  // theta_G (given s_t, a_{t:t+h}, the mixture)
   Shortcuts<S> shortcuts;                   // def:ss with gamma^h on V*(s_{t+h}) (reports/errata.md)
@@ -104,7 +109,10 @@ template <class S> struct Analysis {
 
 namespace detail {
 
-template <class S> std::string eps_text(const S& x) { return to_text(x); }
+template <class S>
+std::string eps_text(const S& x) {
+  return to_text(x);
+}
 
 // Worst case over `states` of gap(s), an interval per state; violated when
 // some state's whole interval exceeds the bound (below it, for lower bounds).
@@ -135,11 +143,15 @@ void evaluate_row(TheoremRow<S>& row, const std::vector<int>& states, Gap gap) {
   if (!row.holds) row.witness = worst_lo_state;
 }
 
-template <class S> ValueRange<S> point(const S& x) { return {x, x}; }
+template <class S>
+ValueRange<S> point(const S& x) {
+  return {x, x};
+}
 
 }  // namespace detail
 
-template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions& options = {}) {
+template <class S>
+Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions& options = {}) {
   const auto& mdp = instance.mdp;
   const int h = instance.h, n = instance.n;
   const S gamma = mdp.gamma;
@@ -189,8 +201,9 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
   auto gap_to_star = [&](const ExecutedValue<S>& e) {
     return [&](int s) { return ValueRange<S>{V[s] - e.hi[s], V[s] - e.lo[s]}; };
   };
-  std::string star_words = "D* = " + a.data_star.source +
-                           (a.data_star_not_optimal ? " (NOT optimal: " + *a.data_star_not_optimal + ")" : " (optimal)");
+  std::string star_words =
+      "D* = " + a.data_star.source +
+      (a.data_star_not_optimal ? " (NOT optimal: " + *a.data_star_not_optimal + ")" : " (optimal)");
 
   {  // thm:bcvbias
     TheoremRow<S> row{"thm:bcvbias", "|V_ac - Vhat_ac| <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D weakly eps-OLC"};
@@ -206,7 +219,8 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
     a.theorems.push_back(row);
   }
   {  // corollary:vb
-    TheoremRow<S> row{"corollary:vb", "V* - V~_ac <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D* optimal and weakly eps-OLC"};
+    TheoremRow<S> row{"corollary:vb",
+                      "V* - V~_ac <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D* optimal and weakly eps-OLC"};
     row.hypotheses_hold = !a.data_star_not_optimal;
     row.hypotheses = star_words + ", weakly eps_h-OLC with eps_h = " + to_text(a.olc_star.weak_eps);
     row.bound = range * bounds::corollary_vb(gamma, h, a.olc_star.weak_eps) * factor(row.label);
@@ -227,12 +241,14 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
   }
   if (a.have_chunks) {
     const S eps = std::max(a.olc.strong_eps, a.olc_star.strong_eps);
-    std::string hyp = "D strongly " + to_text(a.olc.strong_eps) + "-OLC, D* strongly " + to_text(a.olc_star.strong_eps) +
-                      "-OLC (eps_h = " + to_text(eps) + "), " + star_words + ", supp(D) " +
-                      (a.chunk_support_gap ? "does NOT contain supp(D*): " + *a.chunk_support_gap : "contains supp(D*)");
+    std::string hyp =
+        "D strongly " + to_text(a.olc.strong_eps) + "-OLC, D* strongly " + to_text(a.olc_star.strong_eps) +
+        "-OLC (eps_h = " + to_text(eps) + "), " + star_words + ", supp(D) " +
+        (a.chunk_support_gap ? "does NOT contain supp(D*): " + *a.chunk_support_gap : "contains supp(D*)");
     bool hold = !a.chunk_support_gap;
     {
-      TheoremRow<S> row{"thm:suboptact", "V* - V+_ac <= eps gamma/(1-gamma) [2/(1-(1-2eps)gamma^h) + 1/(1-(1-eps)gamma^h)]"};
+      TheoremRow<S> row{"thm:suboptact",
+                        "V* - V+_ac <= eps gamma/(1-gamma) [2/(1-(1-2eps)gamma^h) + 1/(1-(1-eps)gamma^h)]"};
       row.hypotheses_hold = hold;
       row.hypotheses = hyp;
       row.bound = range * bounds::suboptact(gamma, h, eps) * factor(row.label);
@@ -247,8 +263,9 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       // leaves the data; the corrected statement asks that it never does.
       row.hypotheses_hold = hold && a.v_bullet.uncovered.empty();
       if (!a.v_bullet.uncovered.empty())
-        row.hypotheses += "; closed-loop execution reaches states the data never covers (the corrected statement "
-                          "excludes this, see reports/errata.md)";
+        row.hypotheses +=
+            "; closed-loop execution reaches states the data never covers (the corrected statement "
+            "excludes this, see reports/errata.md)";
       row.bound = range * bounds::suboptdqc(gamma, h, eps) * factor(row.label);
       detail::evaluate_row(row, star_support, gap_to_star(a.v_bullet));
       a.theorems.push_back(row);
@@ -260,8 +277,8 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       // OLC, state supports) are not enough; the corrected statement takes
       // thm:suboptact's (D and D* strongly eps-OLC, chunk supports).
       row.hypotheses_hold = n > 1 && hold;
-      row.hypotheses = hyp + ", D delta_n-sub-optimal with delta_n = " + to_text(a.suboptimality.delta) + " (n = " +
-                       std::to_string(n) + (n > 1 ? ")" : "; def:suboptdata needs n > 1)");
+      row.hypotheses = hyp + ", D delta_n-sub-optimal with delta_n = " + to_text(a.suboptimality.delta) +
+                       " (n = " + std::to_string(n) + (n > 1 ? ")" : "; def:suboptdata needs n > 1)");
       row.bound = (range * bounds::compare(gamma, h, n, eps, in_units(a.suboptimality.delta))) * factor(row.label);
       std::vector<int> in_scope;
       for (int s : star_support)
@@ -271,21 +288,36 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       });
       a.theorems.push_back(row);
     }
-    {  // thm:optvar: D* is D's components flagged optimal.
+    {  // thm:optvar, corrected (reports/errata.md): the printed min(thL, thG)
+       // term is false, and the proof needs D* to cover where pi-bullet and
+       // D's segments go. D* is D's components flagged optimal.
       TheoremRow<S> row{"thm:optvar",
-                        "V* - V-bullet <= thL/(1-gamma) + (thG + gamma^h min(thL, thG))/((1-gamma)(1-gamma^h))"};
+                        "V* - V-bullet <= (thL + thG)/((1-gamma)(1-gamma^h)) (corrected; as printed, "
+                        "thL/(1-gamma) + (thG + gamma^h min(thL, thG))/((1-gamma)(1-gamma^h)), it is false)"};
       DataDistribution<S> flagged;
+      flagged.json_path = instance.data.json_path;
       for (const auto& c : instance.data.components)
         if (c.optimal && c.weight != S(0)) flagged.components.push_back(c);
       auto not_optimal = flagged.components.empty() ? std::optional<std::string>("D has no component flagged optimal")
                                                     : not_optimal_witness(mdp, flagged, h, a.optimal);
-      row.hypotheses_hold = !not_optimal;
-      row.hypotheses = "theta_L = " + to_text(a.local_variability.theta) + " (every component), theta_G = " +
-                       to_text(a.global_variability.theta) + ", D* = the components flagged optimal" +
-                       (not_optimal ? " (" + *not_optimal + ")" : std::string(" (optimal)"));
+      std::optional<int> outside;
+      if (!flagged.components.empty())
+        outside = star_coverage_gap(mdp, instance.data, flagged, h, first_actions(a.fixed_point.best));
+      row.hypotheses_hold = !not_optimal && !outside;
+      row.hypotheses = "theta_L = " + to_text(a.local_variability.theta) +
+                       " (every component), theta_G = " + to_text(a.global_variability.theta) +
+                       ", D* = the components flagged optimal" +
+                       (not_optimal ? " (" + *not_optimal + ")" : std::string(" (optimal)")) +
+                       (outside ? ", but pi-bullet or D's segments reach '" + mdp.state_names[*outside] +
+                                      "', which is not a start state of D* (the coverage the proof needs)"
+                                : std::string());
       row.bound = range *
-                  bounds::optvar(gamma, h, in_units(a.local_variability.theta), in_units(a.global_variability.theta)) *
+                  bounds::optvar_corrected(gamma, h, in_units(a.local_variability.theta),
+                                           in_units(a.global_variability.theta)) *
                   factor(row.label);
+      row.note =
+          "the bound as printed: " + to_text(range * bounds::optvar(gamma, h, in_units(a.local_variability.theta),
+                                                                    in_units(a.global_variability.theta)));
       if (flagged.components.empty()) {
         row.note = "no component flagged optimal: the theorem's decomposition has no D*";
       } else {
@@ -294,26 +326,35 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       a.theorems.push_back(row);
     }
     {  // thm:ssf-bound: D = beta D* + (1 - beta) D°.
-      TheoremRow<S> row{"thm:ssf-bound",
-                        "V* - V-bullet <= alpha/((1-gamma)^2 (1-gamma^h (1-alpha))) + theta gamma^h/((1-gamma)(1-gamma^h))"};
+      TheoremRow<S> row{
+          "thm:ssf-bound",
+          "V* - V-bullet <= alpha/((1-gamma)^2 (1-gamma^h (1-alpha))) + theta gamma^h/((1-gamma)(1-gamma^h))"};
       const auto& mix = a.open_loop_mix;
       std::optional<std::string> problem;
-      if (!mix.decomposable) problem = mix.not_decomposable;
-      else if (mix.star.components.empty()) problem = std::string("no component flagged optimal");
-      else if (mix.open_loop.components.empty()) problem = std::string("no component flagged open_loop");
-      else if (auto w = not_optimal_witness(mdp, mix.star, h, a.optimal)) problem = "D* not optimal: " + *w;
+      if (!mix.decomposable)
+        problem = mix.not_decomposable;
+      else if (mix.star.components.empty())
+        problem = std::string("no component flagged optimal");
+      else if (mix.open_loop.components.empty())
+        problem = std::string("no component flagged open_loop");
+      else if (auto w = not_optimal_witness(mdp, mix.star, h, a.optimal))
+        problem = "D* not optimal: " + *w;
       else if (a.olc_open_loop.strong_eps != S(0))
         problem = "D° is not strongly open-loop consistent (strong eps " + to_text(a.olc_open_loop.strong_eps) + ")";
       row.hypotheses_hold = !problem;
-      row.hypotheses = "alpha = " + to_text(mix.alpha) + ", free of theta_h-stochastic shortcuts with theta_h = " +
-                       to_text(a.shortcuts.theta) + (problem ? "; " + *problem : std::string("; D = beta D* + (1-beta) D°"));
+      row.hypotheses = "alpha = " + to_text(mix.alpha) +
+                       ", free of theta_h-stochastic shortcuts with theta_h = " + to_text(a.shortcuts.theta) +
+                       (problem ? "; " + *problem : std::string("; D = beta D* + (1-beta) D°"));
       row.bound = (range * bounds::ssf_bound(gamma, h, mix.alpha, in_units(a.shortcuts.theta))) * factor(row.label);
-      if (mix.star.components.empty()) row.note = "no D* component";
-      else detail::evaluate_row(row, support_states(mix.star), gap_to_star(a.v_bullet));
+      if (mix.star.components.empty())
+        row.note = "no D* component";
+      else
+        detail::evaluate_row(row, support_states(mix.star), gap_to_star(a.v_bullet));
       a.theorems.push_back(row);
     }
     {  // thm:lottery (tightness): under weak OLC alone V* - V+_ac can reach gamma c/(1-gamma), c < 1/2.
-      TheoremRow<S> row{"thm:lottery", "weak OLC alone: V* - V+_ac = V*_ac - V+_ac = gamma c / (1 - gamma) is attainable, c < 1/2"};
+      TheoremRow<S> row{"thm:lottery",
+                        "weak OLC alone: V* - V+_ac = V*_ac - V+_ac = gamma c / (1 - gamma) is attainable, c < 1/2"};
       row.informational = true;
       row.hypotheses_hold = !a.chunk_support_gap;
       row.hypotheses = "D weakly " + to_text(a.olc.weak_eps) + "-OLC, supp(D) " +
@@ -324,17 +365,18 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       if (row.witness >= 0 && gamma != S(0)) {
         row.bound = row.actual.hi;
         row.note = "attained c = (1 - gamma) (V* - V+_ac) / (gamma * range) = " +
-                   to_text(in_units(row.actual.hi) * (S(1) - gamma) / gamma) + "; V*_ac - V+_ac = " +
-                   to_text(a.v_star_ac.V[row.witness] - a.v_plus_ac.hi[row.witness]);
+                   to_text(in_units(row.actual.hi) * (S(1) - gamma) / gamma) +
+                   "; V*_ac - V+_ac = " + to_text(a.v_star_ac.V[row.witness] - a.v_plus_ac.hi[row.witness]);
       }
       a.theorems.push_back(row);
     }
     {  // prop:comparetight (tightness): V+_ac - V+_n = delta~_n/(1-gamma) - sigma, V* = V+_ac on supp(D*).
-      TheoremRow<S> row{"prop:comparetight", "V+_ac - V+_n = delta~_n / (1 - gamma) - sigma is attainable, with V* = V+_ac"};
+      TheoremRow<S> row{"prop:comparetight",
+                        "V+_ac - V+_n = delta~_n / (1 - gamma) - sigma is attainable, with V* = V+_ac"};
       row.informational = true;
       row.hypotheses_hold = true;
-      row.hypotheses = "D delta~_n-optimal with delta~_n = " + to_text(a.suboptimality.delta_tilde) + " (n = " +
-                       std::to_string(n) + ")";
+      row.hypotheses = "D delta~_n-optimal with delta~_n = " + to_text(a.suboptimality.delta_tilde) +
+                       " (n = " + std::to_string(n) + ")";
       row.bound = range * bounds::comparetight(gamma, in_units(a.suboptimality.delta_tilde), S(0));
       detail::evaluate_row(row, star_support, [&](int s) {
         return ValueRange<S>{a.v_plus_ac.lo[s] - a.v_plus_n.hi[s], a.v_plus_ac.hi[s] - a.v_plus_n.lo[s]};
@@ -352,7 +394,8 @@ template <class S> Analysis<S> analyse_instance(const Instance<S>& instance, con
       row.bound = S(0);
       bool first = true;
       for (int s : star_support) {
-        S excess = (V[s] - a.v_star_ac.V[s]) - (V[s] - a.v_tilde_ac.hi[s]);  // <= 0 when it holds for every continuation
+        S excess =
+            (V[s] - a.v_star_ac.V[s]) - (V[s] - a.v_tilde_ac.hi[s]);  // <= 0 when it holds for every continuation
         if (first || excess > row.actual.hi) row.actual = {excess, excess}, row.witness = s;
         first = false;
       }

@@ -3,16 +3,18 @@
 // policy, and whether D covers it.
 #pragma once
 
-#include "mdp/chunk_tree.hpp"
-#include "solvers/optimal.hpp"
-
+#include <deque>
 #include <optional>
 #include <set>
 #include <string>
 
+#include "mdp/chunk_tree.hpp"
+#include "solvers/optimal.hpp"
+
 namespace olc {
 
-template <class S> struct DataStar {
+template <class S>
+struct DataStar {
   DataDistribution<S> data;
   std::string source;  // "data_star", "optimal components" or "default"
 };
@@ -20,7 +22,8 @@ template <class S> struct DataStar {
 // data_star when given; else D's components flagged optimal; else the
 // documented default: the optimal policy (lowest-index greedy action at each
 // state) started from P_D(s_t).
-template <class S> DataStar<S> resolve_data_star(const Instance<S>& instance, const OptimalValues<S>& opt) {
+template <class S>
+DataStar<S> resolve_data_star(const Instance<S>& instance, const OptimalValues<S>& opt) {
   if (instance.data_star) return {*instance.data_star, "data_star"};
   DataDistribution<S> flagged;
   flagged.json_path = instance.data.json_path;
@@ -79,13 +82,15 @@ std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistri
   auto starts = start_distribution(data);
   for (int s : support_states(star)) {
     std::set<std::vector<int>> have;
-    if (starts.count(s)) for_each_supported_chunk(mdp, data, s, h, [&](const ChunkLeaf<S>& leaf) { have.insert(leaf.actions); });
+    if (starts.count(s))
+      for_each_supported_chunk(mdp, data, s, h, [&](const ChunkLeaf<S>& leaf) { have.insert(leaf.actions); });
     std::optional<std::string> gap;
     for_each_supported_chunk(mdp, star, s, h, [&](const ChunkLeaf<S>& leaf) {
       if (gap || have.count(leaf.actions)) return;
       std::string chunk;
       for (int a : leaf.actions) chunk += (chunk.empty() ? "" : ", ") + mdp.action_names[static_cast<std::size_t>(a)];
-      gap = "D* plays chunk (" + chunk + ") from '" + mdp.state_names[static_cast<std::size_t>(s)] + "', which D does not";
+      gap = "D* plays chunk (" + chunk + ") from '" + mdp.state_names[static_cast<std::size_t>(s)] +
+            "', which D does not";
     });
     if (gap) return gap;
   }
@@ -93,11 +98,49 @@ std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistri
 }
 
 // supp(P_D(s_t)) contains supp(P_D*(s_t)) (thm:compare).
-template <class S> std::optional<std::string> state_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
-                                                                const DataDistribution<S>& star) {
+template <class S>
+std::optional<std::string> state_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
+                                             const DataDistribution<S>& star) {
   auto starts = start_distribution(data);
   for (int s : support_states(star))
-    if (!starts.count(s)) return "D* starts at '" + mdp.state_names[static_cast<std::size_t>(s)] + "', which D never does";
+    if (!starts.count(s))
+      return "D* starts at '" + mdp.state_names[static_cast<std::size_t>(s)] + "', which D never does";
+  return std::nullopt;
+}
+
+// The coverage that the proof of thm:optvar uses without stating it
+// (reports/errata/thm_optvar.md): starting from supp(P_D*(s_t)), every state
+// pi-bullet can step to (any action where it is free, every tie) and every
+// s_{t+h} of D's segments stays inside supp(P_D*(s_t)). Returns the first
+// state outside, or nullopt.
+template <class S>
+std::optional<int> star_coverage_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
+                                     const DataDistribution<S>& star, int h,
+                                     const std::map<int, std::vector<int>>& bullet) {
+  auto star_starts = start_distribution(star);
+  auto data_starts = start_distribution(data);
+  std::set<int> seen;
+  std::deque<int> queue;
+  for (const auto& [s, p] : star_starts) seen.insert(s), queue.push_back(s);
+  while (!queue.empty()) {
+    int s = queue.front();
+    queue.pop_front();
+    if (!star_starts.count(s)) return s;
+    std::vector<int> next;
+    auto it = bullet.find(s);
+    for (int a = 0; a < mdp.num_actions(); ++a) {
+      if (!mdp.available(s, a)) continue;
+      if (it != bullet.end() && std::find(it->second.begin(), it->second.end(), a) == it->second.end()) continue;
+      for (const auto& t : mdp.next(s, a)) next.push_back(t.next);
+    }
+    if (data_starts.count(s)) {
+      const auto marginals = data_marginals(mdp, data, s, h);
+      for (const auto& [x, q] : marginals.state[static_cast<std::size_t>(h)])
+        if (q != S(0)) next.push_back(x);
+    }
+    for (int x : next)
+      if (seen.insert(x).second) queue.push_back(x);
+  }
   return std::nullopt;
 }
 

@@ -2,17 +2,18 @@
 // epsilon for which the definition holds, per start state and overall.
 #pragma once
 
-#include "mdp/chunk_tree.hpp"
-#include "mdp/parallel.hpp"
-
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "mdp/chunk_tree.hpp"
+#include "mdp/parallel.hpp"
+
 namespace olc {
 
-template <class S> struct OlcAtState {
+template <class S>
+struct OlcAtState {
   S weak_eps{0};
   int weak_step = 0;  // h' attaining weak_eps (0: every term is 0)
   S strong_eps{0};    // max(weak_eps, the chunk terms of eq:strongoc)
@@ -21,7 +22,8 @@ template <class S> struct OlcAtState {
   bool strong_computed = false;
 };
 
-template <class S> struct OlcResult {
+template <class S>
+struct OlcResult {
   std::map<int, OlcAtState<S>> per_state;  // keyed by start state in supp(P_D(s_t))
   S weak_eps{0};
   int weak_state = -1;
@@ -31,13 +33,15 @@ template <class S> struct OlcResult {
 };
 
 // max over h' of the weak terms eq:weakoc (h' < h) and eq:weakoc2 (h' = h).
-template <class S> std::pair<S, int> weak_olc_at(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h) {
+template <class S>
+std::pair<S, int> weak_olc_at(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h) {
   auto data_m = data_marginals(mdp, data, start, h);
   auto open_m = open_loop_marginals(mdp, data, start, h);
   S best(0);
   int step = 0;
   for (int k = 1; k < h; ++k) {
-    S tv = total_variation(open_m.state_action[static_cast<std::size_t>(k)], data_m.state_action[static_cast<std::size_t>(k)]);
+    S tv = total_variation(open_m.state_action[static_cast<std::size_t>(k)],
+                           data_m.state_action[static_cast<std::size_t>(k)]);
     if (tv > best) best = tv, step = k;
   }
   S tv = total_variation(open_m.state[static_cast<std::size_t>(h)], data_m.state[static_cast<std::size_t>(h)]);
@@ -47,8 +51,8 @@ template <class S> std::pair<S, int> weak_olc_at(const Mdp<S>& mdp, const DataDi
 
 // The chunk terms of eq:strongoc at one start state: max over supported chunks
 // and h' = 1..h of D_TV(T(s_{t+h'} | s_t, a_{t:t+h'}) || P_D(s_{t+h'} | s_t, a_{t:t+h})).
-template <class S> void strong_chunk_terms_at(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h,
-                                              OlcAtState<S>& at) {
+template <class S>
+void strong_chunk_terms_at(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h, OlcAtState<S>& at) {
   at.strong_eps = at.weak_eps;
   at.strong_step = at.weak_step;
   for_each_supported_chunk(mdp, data, start, h, [&](const ChunkLeaf<S>& leaf) {
@@ -71,8 +75,8 @@ struct OlcOptions {
 };
 
 // Total supported (s_t, chunk) pairs; throws ChunkLimitError past the limit.
-template <class S> std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
-                                                   std::uint64_t max_chunks) {
+template <class S>
+std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, std::uint64_t max_chunks) {
   std::uint64_t total = 0, largest = 0;
   int largest_state = -1;
   const std::uint64_t saturated = std::numeric_limits<std::uint64_t>::max();
@@ -85,14 +89,15 @@ template <class S> std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const Data
     auto count = [&](std::uint64_t n) { return n == saturated ? std::string("more than 1.8e19") : std::to_string(n); };
     throw ChunkLimitError("the data supports " + count(total) + " (s_t, chunk) pairs (the most, " + count(largest) +
                           ", at state '" + mdp.state_names[static_cast<std::size_t>(largest_state)] +
-                          "'), more than the limit of " + std::to_string(max_chunks) +
-                          "; raise it with --max-chunks " + count(total));
+                          "'), more than the limit of " + std::to_string(max_chunks) + "; raise it with --max-chunks " +
+                          count(total));
   }
   return total;
 }
 
 template <class S>
-OlcResult<S> open_loop_consistency(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, const OlcOptions& options = {}) {
+OlcResult<S> open_loop_consistency(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
+                                   const OlcOptions& options = {}) {
   OlcResult<S> result;
   if (options.strong) check_chunk_limit(mdp, data, h, options.max_chunks);
   const auto support = support_states(data);

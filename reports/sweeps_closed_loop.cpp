@@ -144,11 +144,7 @@ Sweep comparetight() {
   return s;
 }
 
-// (thL + thG) / ((1-gamma)(1-gamma^h)): what holds of thm:optvar (the proof's
-// min(thL, thG) step is reversed; reports/errata/thm_optvar.md).
-Rational optvar_corrected(const Rational& gamma, int h, const Rational& thL, const Rational& thG) {
-  return (thL + thG) / ((1 - gamma) * (1 - power(gamma, h)));
-}
+using bounds::optvar_corrected;
 
 Sweep optvar() {
   Sweep s;

@@ -38,41 +38,6 @@ inline DataDistribution<Rational> flagged_star(const DataDistribution<Rational>&
   return star;
 }
 
-// The coverage that the proof of thm:optvar uses without stating it
-// (reports/errata/thm_optvar.md): starting from supp(P_D*(s_t)), every state
-// pi-bullet can step to (any action where it is free, every tie) and every
-// s_{t+h} of D's segments stays inside supp(P_D*(s_t)). Returns the first
-// state outside, or nullopt.
-inline std::optional<int> star_coverage_gap(const Mdp<Rational>& mdp, const DataDistribution<Rational>& data,
-                                            const DataDistribution<Rational>& star, int h,
-                                            const std::map<int, std::vector<int>>& bullet) {
-  auto star_starts = start_distribution(star);
-  auto data_starts = start_distribution(data);
-  std::set<int> seen;
-  std::deque<int> queue;
-  for (const auto& [s, p] : star_starts) seen.insert(s), queue.push_back(s);
-  while (!queue.empty()) {
-    int s = queue.front();
-    queue.pop_front();
-    if (!star_starts.count(s)) return s;
-    std::vector<int> next;
-    auto it = bullet.find(s);
-    for (int a = 0; a < mdp.num_actions(); ++a) {
-      if (!mdp.available(s, a)) continue;
-      if (it != bullet.end() && std::find(it->second.begin(), it->second.end(), a) == it->second.end()) continue;
-      for (const auto& t : mdp.next(s, a)) next.push_back(t.next);
-    }
-    if (data_starts.count(s)) {
-      const auto marginals = data_marginals(mdp, data, s, h);
-      for (const auto& [x, q] : marginals.state[static_cast<std::size_t>(h)])
-        if (q != 0) next.push_back(x);
-    }
-    for (int x : next)
-      if (seen.insert(x).second) queue.push_back(x);
-  }
-  return std::nullopt;
-}
-
 struct OptvarMeasure {
   bool rewards_unit = false;
   std::optional<std::string> star_not_optimal;
@@ -90,9 +55,7 @@ struct OptvarMeasure {
   Rational worst_gap{0};
 };
 
-inline Rational optvar_corrected(const Rational& gamma, int h, const Rational& thL, const Rational& thG) {
-  return (thL + thG) / ((1 - gamma) * (1 - power(gamma, h)));
-}
+using bounds::optvar_corrected;
 
 inline OptvarMeasure measure_optvar(const Instance<Rational>& instance) {
   const auto& mdp = instance.mdp;
