@@ -11,7 +11,11 @@ function(olc_test name source)
   if(source MATCHES "^cli/")  # only the command-line suites run the binary
     add_dependencies(${name} olc_check)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARGN}" DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests (CMake 3.25) cannot pass a list of labels, so several
+  # labels become one "a,b" label; ctest -L takes a regular expression, so
+  # ctest -L a and ctest -L b both select it.
+  string(REPLACE ";" "," labels "${ARGN}")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 olc_test(test_scalar mdp/test_scalar.cpp mdp)
