@@ -123,6 +123,20 @@ int report(const Instance<S>& instance, const Options& options) {
                         {"weak_eps", value(a.olc_star.weak_eps)}};
     if (options.chunks) out["data_star"]["strong_eps"] = value(a.olc_star.strong_eps);
     if (a.data_star_not_optimal) out["data_star"]["not_optimal"] = *a.data_star_not_optimal;
+    // The data's other properties (where they apply).
+    out["eps_deterministic"] = value(a.determinism.eps);
+    out["shortcut_theta"] = value(a.shortcuts.theta);
+    if (instance.n > 1) {
+      out["delta_n"] = value(a.suboptimality.delta);
+      out["delta_tilde_n"] = value(a.suboptimality.delta_tilde);
+    }
+    if (options.chunks) {
+      out["theta_L"] = value(a.local_variability.theta);
+      out["theta_G"] = value(a.global_variability.theta);
+      if (a.open_loop_mix.decomposable && !a.open_loop_mix.star.components.empty() &&
+          !a.open_loop_mix.open_loop.components.empty())
+        out["alpha_mix"] = value(a.open_loop_mix.alpha);
+    }
     json per_state = json::object();
     for (int s = 0; s < mdp.num_states(); ++s) {
       json entry;
@@ -221,7 +235,19 @@ int report(const Instance<S>& instance, const Options& options) {
   std::vector<int> shown;
   for (int s = 0; s < mdp.num_states(); ++s)
     if (mdp.num_states() <= 40 || a.olc.per_state.count(s)) shown.push_back(s);
-  text << "\n\nValues per state";
+  text << "\n  T is " << show(a.determinism.eps) << "-deterministic; free of theta_h-stochastic shortcuts (def:ss, "
+       << "discounted) with theta_h = " << show(a.shortcuts.theta) << "\n";
+  if (instance.n > 1)
+    text << "  n-step sub-optimality (n = " << instance.n << "): delta_n = " << show(a.suboptimality.delta)
+         << ", delta~_n = " << show(a.suboptimality.delta_tilde) << "\n";
+  if (options.chunks) {
+    text << "  optimality variability (def:opt-var): theta_L = " << show(a.local_variability.theta)
+         << ", theta_G = " << show(a.global_variability.theta) << "\n";
+    if (a.open_loop_mix.decomposable && !a.open_loop_mix.star.components.empty() &&
+        !a.open_loop_mix.open_loop.components.empty())
+      text << "  open-loop data mix: alpha = " << show(a.open_loop_mix.alpha) << "\n";
+  }
+  text << "\nValues per state";
   if (static_cast<int>(shown.size()) < mdp.num_states())
     text << " (the " << shown.size() << " start states of the data; --json lists all " << mdp.num_states() << ")";
   text << "\n";

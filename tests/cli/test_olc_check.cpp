@@ -210,3 +210,24 @@ TEST(OlcCheckExamples, SegmentsExampleMatchesTheHandComputedFork) {
   EXPECT_EQ(report["per_state"]["A"]["V_bullet"]["lo"], "0");  // B and C are uncovered
   EXPECT_EQ(report["uncovered_states"]["V_bullet"], (nlohmann::json{"B", "C"}));
 }
+
+// The data's properties in JSON, hand-computed on the fork (gamma = 9/10):
+// T(.|A, a) is {B: 1/2, C: 1/2}, so T is 1/2-deterministic; for either first
+// action Q*(A, a) - E_D[R_{t:t+2} + gamma^2 V*(s_{t+2}) | A, a]
+// = (225/76)(19/100) - 9/20 = 9/80.
+TEST(OlcCheckJson, DataPropertiesOfTheFork) {
+  auto run = run_on_text(olc::test::fork_mdp(olc::test::fork_components), "--json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto report = nlohmann::json::parse(run.out);
+  EXPECT_EQ(report["eps_deterministic"], "1/2");
+  EXPECT_EQ(report["delta_n"], "9/80");
+  EXPECT_EQ(report["delta_tilde_n"], "9/80");
+  for (const char* key : {"theta_L", "theta_G", "shortcut_theta"}) EXPECT_TRUE(report.contains(key)) << key;
+  EXPECT_FALSE(report.contains("alpha_mix"));  // no component is flagged optimal or open_loop
+  for (const char* label : {"thm:bcvbias", "corollary:vb", "thm:suboptact", "thm:suboptdqc", "thm:compare",
+                            "thm:optvar", "thm:ddyn-con", "thm:ssf-bound"}) {
+    ASSERT_TRUE(report["theorems"].contains(label)) << label;
+    for (const char* field : {"hypotheses_hold", "bound", "actual", "holds"})
+      EXPECT_TRUE(report["theorems"][label].contains(field)) << label << " " << field;
+  }
+}
