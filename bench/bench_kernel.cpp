@@ -7,6 +7,9 @@
 #include <random>
 
 #include "properties/olc.hpp"
+#include "properties/shortcuts.hpp"
+#include "properties/suboptimality.hpp"
+#include "properties/variability.hpp"
 #include "solvers/chunk_values.hpp"
 
 namespace {
@@ -76,6 +79,25 @@ void BM_ClonedChunkPolicyValue(benchmark::State& state) {
     benchmark::DoNotOptimize(cloned_chunk_policy_value(instance.mdp, instance.data, instance.h).lo.data());
 }
 
+void BM_LocalVariability(benchmark::State& state) {
+  const auto& instance = large(static_cast<int>(state.range(0)));
+  auto V = optimal_values(instance.mdp).V;
+  for (auto _ : state) benchmark::DoNotOptimize(local_variability(instance.mdp, instance.data, instance.h, V).theta);
+}
+
+void BM_Shortcuts(benchmark::State& state) {
+  const auto& instance = large(static_cast<int>(state.range(0)));
+  auto V = optimal_values(instance.mdp).V;
+  for (auto _ : state) benchmark::DoNotOptimize(stochastic_shortcuts(instance.mdp, instance.h, V).theta);
+}
+
+void BM_DeltaN(benchmark::State& state) {
+  const auto& instance = large(static_cast<int>(state.range(0)));
+  auto opt = optimal_values(instance.mdp);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(data_suboptimality(instance.mdp, instance.data, instance.n, opt.V, opt.Q).delta);
+}
+
 // Chunked quantities: a small MDP (branching 2) with long chunks; the
 // data starts everywhere, 16 x 2^h supported chunks.
 const Instance<double>& chunked(int h) {
@@ -112,6 +134,9 @@ BENCHMARK(BM_OptimalValues)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_WeakOlc)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_BehaviourChunkValue)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_ClonedChunkPolicyValue)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_LocalVariability)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Shortcuts)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_DeltaN)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_StrongOlc)->Arg(8)->Arg(10)->Arg(12)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_ChunkedFixedPoint)->Arg(8)->Arg(10)->Arg(12)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_OptimalChunkValue)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1);
