@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mdp/chunk_tree.hpp"
+#include "properties/data_star.hpp"
 #include "properties/olc.hpp"
 #include "solvers/chunk_values.hpp"
 #include "solvers/optimal.hpp"
@@ -24,49 +25,16 @@ std::set<std::vector<int>> supported_chunks(const Mdp<S>& mdp, const DataDistrib
   return out;
 }
 
-// The first (s_t, chunk) that D* supports and D does not, as text.
-template <class S>
-std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
-                                             const DataDistribution<S>& star, int h) {
-  auto starts = start_distribution(data);
-  for (int s : support_states(star)) {
-    if (!starts.count(s)) return "D* starts at " + mdp.state_names[static_cast<std::size_t>(s)] + ", D never does";
-    auto have = supported_chunks(mdp, data, s, h);
-    for (const auto& chunk : supported_chunks(mdp, star, s, h))
-      if (!have.count(chunk)) {
-        std::string text;
-        for (int a : chunk) text += mdp.action_names[static_cast<std::size_t>(a)];
-        return "D* plays " + text + " at " + mdp.state_names[static_cast<std::size_t>(s)] + ", D does not";
-      }
-  }
-  return std::nullopt;
-}
-
-template <class S>
-std::optional<std::string> state_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
-                                             const DataDistribution<S>& star) {
-  auto starts = start_distribution(data);
-  for (int s : support_states(star))
-    if (!starts.count(s)) return "D* starts at " + mdp.state_names[static_cast<std::size_t>(s)] + ", D never does";
-  return std::nullopt;
-}
+// The support inclusions and the optimality of D* are the product's own
+// checks (properties/data_star.hpp), so tests, sweeps and olc_check agree.
+using olc::chunk_support_gap;
+using olc::state_support_gap;
 
 // Every action D* plays within a segment of `length` steps is greedy w.r.t. Q*.
 template <class S>
 std::optional<std::string> not_optimal(const Mdp<S>& mdp, const DataDistribution<S>& star, int length,
                                        const OptimalValues<S>& opt) {
-  for (int s : support_states(star)) {
-    auto m = data_marginals(mdp, star, s, length);
-    for (std::size_t k = 0; k < m.state_action.size(); ++k)
-      for (const auto& [xa, p] : m.state_action[k]) {
-        if (p == S(0)) continue;
-        const auto& g = opt.greedy[static_cast<std::size_t>(xa.first)];
-        if (std::find(g.begin(), g.end(), xa.second) == g.end())
-          return "action " + mdp.action_names[static_cast<std::size_t>(xa.second)] + " at " +
-                 mdp.state_names[static_cast<std::size_t>(xa.first)] + " is not optimal";
-      }
-  }
-  return std::nullopt;
+  return not_optimal_witness(mdp, star, length, opt);
 }
 
 // delta_n of def:suboptdata: min over (s_t, a_t) in supp(P_D(s_t, a_t)) of
