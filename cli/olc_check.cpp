@@ -158,6 +158,15 @@ int report(const Instance<S>& instance, const Options& options) {
           json ties = json::array();
           for (const auto& c : a.fixed_point.best.at(s)) ties.push_back(chunk_json(c));
           entry["pi_plus_ac"] = ties;
+          if (auto by = a.v_plus_ac_by_tie.find(s); by != a.v_plus_ac_by_tie.end()) {
+            json list = json::array();
+            for (const auto& [chunk, range] : by->second)
+              list.push_back(
+                  {{"chunk", chunk_json(chunk)},
+                   {"V_plus_ac",
+                    range.lo == range.hi ? value(range.lo) : json{{"lo", value(range.lo)}, {"hi", value(range.hi)}}}});
+            entry["V_plus_ac_by_tie"] = list;
+          }
         }
         entry["V_plus_ac"] = interval(a.v_plus_ac, s);
         entry["V_bullet"] = interval(a.v_bullet, s);
@@ -262,6 +271,9 @@ int report(const Instance<S>& instance, const Options& options) {
         for (std::size_t i = 0; i < ties.size(); ++i) text << (i ? " | " : "") << chunk_text(ties[i]);
         if (ties.size() > 1) text << " (tie)";
         text << "\n";
+        if (auto by = a.v_plus_ac_by_tie.find(s); by != a.v_plus_ac_by_tie.end())
+          for (const auto& [chunk, range] : by->second)
+            text << "      V+_ac if " << name(s) << " plays " << chunk_text(chunk) << ": " << show_range(range) << "\n";
       }
       text << "    V+_ac = " << show_interval(a.v_plus_ac, s) << "   V-bullet = " << show_interval(a.v_bullet, s)
            << "   V*_ac = " << show(a.v_star_ac.V[static_cast<std::size_t>(s)]) << "\n";

@@ -71,6 +71,7 @@ struct TheoremRow {
 
 struct AnalysisOptions {
   bool chunks = true;  // everything that enumerates chunks
+  int max_tie_breaks = 64;
   std::uint64_t max_chunks = 1000000;
   // Test hook (not reachable from the command line): multiplies a result's
   // bound, so that a test can feed the panel a deliberately wrong bound.
@@ -94,6 +95,10 @@ struct Analysis {
   bool have_chunks = false;
   ChunkedFixedPoint<S> fixed_point;
   ExecutedValue<S> v_plus_ac, v_bullet;
+  // Where pi+_ac ties at s: V+_ac(s) when s plays each tied chunk (the other
+  // states still free among their ties), as [lo, hi]; at most
+  // AnalysisOptions::max_tie_breaks evaluations in all.
+  std::map<int, std::vector<std::pair<std::vector<int>, ValueRange<S>>>> v_plus_ac_by_tie;
   OptimalChunkValues<S> v_star_ac;
   NStepFixedPoint<S> nstep;
   ExecutedValue<S> v_plus_n;
@@ -180,6 +185,18 @@ Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions&
     a.chunk_support_gap = chunk_support_gap(mdp, instance.data, a.data_star.data, h);
     a.fixed_point = chunked_fixed_point(mdp, instance.data, h, options.max_chunks);
     a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best);
+    int tie_breaks = 0;
+    for (const auto& [s, ties] : a.fixed_point.best) {
+      if (ties.size() < 2 || a.v_plus_ac.exact_at(s)) continue;  // one value whatever the tie-break
+      for (const auto& chunk : ties) {
+        if (++tie_breaks > options.max_tie_breaks) break;
+        auto choices = a.fixed_point.best;
+        choices[s] = {chunk};
+        auto value = chunk_policy_value(mdp, choices);
+        a.v_plus_ac_by_tie[s].push_back(
+            {chunk, {value.lo[static_cast<std::size_t>(s)], value.hi[static_cast<std::size_t>(s)]}});
+      }
+    }
     a.v_bullet = closed_loop_value(mdp, first_actions(a.fixed_point.best));
     a.v_star_ac = optimal_chunk_value(mdp, h, options.max_chunks * 50);
     a.local_variability = local_variability(mdp, instance.data, h, a.optimal.V);

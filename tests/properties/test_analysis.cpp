@@ -74,3 +74,28 @@ TEST(TheoremPanel, RewardsOutsideTheUnitIntervalAreRescaled) {
     EXPECT_EQ(row(b, label).actual.hi, Rational(3) * row(a, label).actual.hi) << label;
   }
 }
+
+// Ties that matter: A --u--> {B, C} half each, A --v--> {B: 1/4, C: 3/4};
+// the data plays u at B (reward 1) and v at C. The chunks (u, u) and (v, u)
+// both reveal s_{t+1} = B, so their nominal values tie, but executed blind
+// they earn gamma/2 and gamma/4 per two-step cycle: with gamma = 9/10,
+// V+_ac(A) = (9/20)/(19/100) = 45/19 for (u, u) and 45/38 for (v, u).
+TEST(TheoremPanel, ValueOfEachTieBreakWhenTheyDiffer) {
+  auto instance = read_instance_string(R"({"gamma": "9/10", "h": 2, "states": ["A", "B", "C"], "actions": ["u", "v"],
+    "transitions": {"A": {"u": {"B": "1/2", "C": "1/2"}, "v": {"B": "1/4", "C": "3/4"}},
+                    "B": {"u": {"A": 1}, "v": {"A": 1}}, "C": {"u": {"A": 1}, "v": {"A": 1}}},
+    "rewards": {"B": {"u": 1}},
+    "data": {"components": [{"weight": 1, "start": {"A": 1},
+             "policy": {"A": {"u": "1/2", "v": "1/2"}, "B": {"u": 1}, "C": {"v": 1}}}]}})");
+  auto a = analyse_instance(instance);
+  EXPECT_EQ(a.fixed_point.best.at(0), (std::vector<std::vector<int>>{{0, 0}, {1, 0}}));
+  EXPECT_EQ(a.v_plus_ac.lo[0], Rational(45, 38));
+  EXPECT_EQ(a.v_plus_ac.hi[0], Rational(45, 19));
+  const auto& by_tie = a.v_plus_ac_by_tie.at(0);
+  ASSERT_EQ(by_tie.size(), 2u);
+  EXPECT_EQ(by_tie[0].first, (std::vector<int>{0, 0}));
+  EXPECT_EQ(by_tie[0].second.lo, Rational(45, 19));
+  EXPECT_EQ(by_tie[0].second.hi, Rational(45, 19));
+  EXPECT_EQ(by_tie[1].second.lo, Rational(45, 38));
+  EXPECT_EQ(by_tie[1].second.hi, Rational(45, 38));
+}
