@@ -30,6 +30,18 @@ struct ChunkLimitError : std::runtime_error {
 
 namespace detail {
 
+// The k-th action of explicit member i (an open-loop chunk of `start`, or a
+// segment) of a non-Markov component.
+template <class S>
+int member_action(const Component<S>& c, int start, int i, int k) {
+  if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour))
+    return o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)]
+        .actions[static_cast<std::size_t>(k)];
+  return std::get<EmpiricalBehaviour<S>>(c.behaviour)
+      .segments[static_cast<std::size_t>(i)]
+      .actions[static_cast<std::size_t>(k)];
+}
+
 // What one component knows at a node of the prefix tree.
 template <class S>
 struct ComponentFrontier {
@@ -56,15 +68,8 @@ struct ChunkWalker {
         for (const auto& [x, p] : f.forward.back())
           for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
             if (q != S(0)) seen[static_cast<std::size_t>(a)] = 1;
-      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
-        for (int i : f.members)
-          seen[static_cast<std::size_t>(o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)]
-                                            .actions[static_cast<std::size_t>(k)])] = 1;
       } else {
-        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
-        for (int i : f.members)
-          seen[static_cast<std::size_t>(e.segments[static_cast<std::size_t>(i)].actions[static_cast<std::size_t>(k)])] =
-              1;
+        for (int i : f.members) seen[static_cast<std::size_t>(member_action(c, start, i, k))] = 1;
       }
     }
     std::vector<int> out;
@@ -89,17 +94,9 @@ struct ChunkWalker {
         if (next.empty()) continue;
         g.forward = f.forward;
         g.forward.push_back(std::move(next));
-      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+      } else {  // open-loop chunks or segments: keep those that play `action` at step k
         for (int i : f.members)
-          if (o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)]
-                  .actions[static_cast<std::size_t>(k)] == action)
-            g.members.push_back(i);
-        if (g.members.empty()) continue;
-      } else {
-        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
-        for (int i : f.members)
-          if (e.segments[static_cast<std::size_t>(i)].actions[static_cast<std::size_t>(k)] == action)
-            g.members.push_back(i);
+          if (member_action(c, start, i, k) == action) g.members.push_back(i);
         if (g.members.empty()) continue;
       }
       out.push_back(std::move(g));

@@ -253,15 +253,8 @@ struct GlobalWalker {
       if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
         for (const auto& [x, e] : f.paths)
           for (int a : supported_actions(policy_at(mdp, c, *b, k, x, start))) seen[static_cast<std::size_t>(a)] = 1;
-      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
-        for (int i : f.members)
-          seen[static_cast<std::size_t>(o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)]
-                                            .actions[static_cast<std::size_t>(k)])] = 1;
       } else {
-        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
-        for (int i : f.members)
-          seen[static_cast<std::size_t>(e.segments[static_cast<std::size_t>(i)].actions[static_cast<std::size_t>(k)])] =
-              1;
+        for (int i : f.members) seen[static_cast<std::size_t>(member_action(c, start, i, k))] = 1;
       }
     }
     std::vector<int> out;
@@ -283,21 +276,17 @@ struct GlobalWalker {
           return std::vector<int>{};
         });
         if (g.paths.empty()) continue;
-      } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+      } else if (std::holds_alternative<OpenLoopBehaviour<S>>(c.behaviour)) {
         for (int i : f.members)
-          if (o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)]
-                  .actions[static_cast<std::size_t>(k)] == action)
-            g.members.push_back(i);
+          if (member_action(c, start, i, k) == action) g.members.push_back(i);
         if (g.members.empty()) continue;
         // Blind execution: every T-possible path (P_{D°}(. | s_t, chunk) is the rollout).
         g.paths = step_frontier(mdp, f.paths, discount, [&](int x) {
           return mdp.available(x, action) ? std::vector<int>{action} : std::vector<int>{};
         });
       } else {
-        const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
         for (int i : f.members)
-          if (e.segments[static_cast<std::size_t>(i)].actions[static_cast<std::size_t>(k)] == action)
-            g.members.push_back(i);
+          if (member_action(c, start, i, k) == action) g.members.push_back(i);
         if (g.members.empty()) continue;
       }
       out.push_back(std::move(g));
