@@ -23,6 +23,7 @@ struct Options {
   std::uint64_t max_chunks = 1000000;
   bool json_output = false;
   bool chunks = true;
+  bool exact_recheck = true;
 };
 
 // Exact values as "p/q" strings, MPFR as digit strings, doubles as numbers.
@@ -60,14 +61,155 @@ std::string show_range(const ValueRange<S>& r) {
   return r.lo == r.hi ? show(r.lo) : "[" + show(r.lo) + ", " + show(r.hi) + "]";
 }
 
+const char* truth_key(Truth t) { return t == Truth::yes ? "holds" : t == Truth::no ? "fails" : "undecided"; }
+
 template <class S>
-int report(const Instance<S>& instance, const Options& options) {
+json range_json(const ValueRange<S>& r) {
+  if (r.lo == r.hi) return value(r.lo);
+  return json{{"lo", value(r.lo)}, {"hi", value(r.hi)}};
+}
+
+template <class S, class Name>
+json row_json(const ResultRow<S>& row, Name name) {
+  json t;
+  t["statement"] = row.statement;
+  t["checked"] = row.corrected ? "corrected (reports/errata.md)" : "as printed";
+  t["informational"] = row.informational;
+  t["evaluated"] = !row.not_evaluated.has_value();
+  if (row.not_evaluated) t["not_evaluated"] = *row.not_evaluated;
+  t["hypotheses_hold"] = truth_key(row.hypotheses_hold);
+  json hypotheses = json::array();
+  for (const auto& h : row.hypotheses) {
+    json entry{{"name", h.name}, {"holds", truth_key(h.holds)}};
+    if (h.constant) entry["constant"] = value(*h.constant), entry["error"] = value(h.error);
+    if (!h.witness.empty()) entry["witness"] = h.witness;
+    hypotheses.push_back(entry);
+  }
+  t["hypotheses"] = hypotheses;
+  t["verdict"] = verdict_key(row.verdict);
+  t["holds"] = row.verdict == Verdict::holds;
+  json checks = json::array();
+  for (const auto& c : row.checks) {
+    json entry{{"claim", c.claim},
+               {"lower_bound", c.lower_bound},
+               {"bound", value(c.bound)},
+               {"bound_error", value(c.bound_error)},
+               {"actual", range_json(c.actual)},
+               {"actual_error", value(c.actual_error)},
+               {"margin", value(c.margin)},
+               {"verdict", verdict_key(c.verdict)}};
+    if (c.witness >= 0) entry["witness_state"] = name(c.witness);
+    checks.push_back(entry);
+  }
+  t["checks"] = checks;
+  if (!row.checks.empty()) {  // the main inequality, flat, for quick reading
+    const auto& c = row.main();
+    t["bound"] = value(c.bound);
+    t["actual"] = range_json(c.actual);
+    if (c.witness >= 0) t["witness_state"] = name(c.witness);
+  }
+  if (!row.recheck.empty()) t["recheck"] = row.recheck;
+  if (!row.note.empty()) t["note"] = row.note;
+  return t;
+}
+
+template <class S>
+std::string summary_line(const std::vector<ResultRow<S>>& rows) {
+  int checked = 0, holds = 0, some = 0, violated = 0, undecided = 0, out_of_scope = 0, not_evaluated = 0;
+  for (const auto& row : rows) {
+    if (row.informational) continue;
+    ++checked;
+    switch (row.verdict) {
+      case Verdict::holds:
+        ++holds;
+        break;
+      case Verdict::holds_for_some_choices:
+        ++some;
+        break;
+      case Verdict::violated:
+        ++violated;
+        break;
+      case Verdict::undecided:
+        ++undecided;
+        break;
+      case Verdict::out_of_scope:
+        ++out_of_scope;
+        break;
+      default:
+        ++not_evaluated;
+    }
+  }
+  std::ostringstream out;
+  out << checked << " results checked: " << holds << " hold, " << violated << " VIOLATED, " << undecided
+      << " undecided within rounding, " << out_of_scope << " out of scope (hypotheses fail)";
+  if (some) out << ", " << some << " hold only for some choices at uncovered states";
+  if (not_evaluated) out << ", " << not_evaluated << " not evaluated";
+  return out.str();
+}
+
+template <class S>
+json summary_json(const std::vector<ResultRow<S>>& rows) {
+  json counts = json::object();
+  for (const auto& row : rows)
+    if (!row.informational) {
+      const char* key = verdict_key(row.verdict);
+      counts[key] = counts.value(key, 0) + 1;
+    }
+  return {{"line", summary_line(rows)}, {"counts", counts}};
+}
+
+template <class S, class Name>
+void panel_text(std::ostringstream& text, const ResultRow<S>& row, Name name) {
+  text << "  " << row.label << ": " << row.statement << "\n";
+  const char* hypotheses = row.hypotheses_hold == Truth::yes  ? "hold"
+                           : row.hypotheses_hold == Truth::no ? "do NOT hold"
+                                                              : "are undecided within rounding";
+  text << "    checked " << (row.corrected ? "as corrected in reports/errata.md" : "as printed") << "; hypotheses "
+       << hypotheses << ":\n";
+  for (const auto& h : row.hypotheses) {
+    text << "      - " << h.name << ": ";
+    if (h.constant) {
+      text << show(*h.constant);
+      if (h.error != S(0)) text << " (error <= " << to_text(h.error) << ")";
+      if (h.holds != Truth::yes) text << ", " << truth_text(h.holds);
+    } else {
+      text << truth_text(h.holds);
+    }
+    if (!h.witness.empty()) text << " (" << h.witness << ")";
+    text << "\n";
+  }
+  if (row.not_evaluated) {
+    text << "    not evaluated: " << *row.not_evaluated << "\n";
+    return;
+  }
+  for (const auto& c : row.checks) {
+    text << "    " << c.claim << ": ";
+    if (row.informational) {
+      text << "attained " << show_range(c.actual);
+      if (c.witness >= 0) text << " at " << name(c.witness);
+      text << "   (a tightness result: nothing to violate)\n";
+      continue;
+    }
+    text << (c.lower_bound ? "lower bound " : "bound ") << show(c.bound) << "   actual " << show_range(c.actual);
+    if (c.witness >= 0) text << " at " << name(c.witness);
+    text << "   " << verdict_text(c.verdict);
+    if (c.bound_error + c.actual_error != S(0))
+      text << " (margin " << to_text(c.margin) << ", error bound " << to_text(c.bound_error + c.actual_error) << ")";
+    text << "\n";
+  }
+  if (!row.recheck.empty()) text << "    " << row.recheck << "\n";
+  if (!row.note.empty()) text << "    note: " << row.note << "\n";
+}
+
+template <class S>
+int report(const Instance<S>& instance, const Options& options, const Instance<Rational>* exact) {
   AnalysisOptions analysis_options;
   analysis_options.chunks = options.chunks;
   analysis_options.max_chunks = options.max_chunks;
   // Everything is computed before anything is printed: a bad input found
   // late still prints nothing but the error.
   auto a = analyse_instance(instance, analysis_options);
+  if (exact && options.exact_recheck) recheck_exactly(a, *exact, analysis_options);
   const auto& mdp = instance.mdp;
   auto name = [&](int s) { return mdp.state_names[static_cast<std::size_t>(s)]; };
   auto chunk_json = [&](const std::vector<int>& c) {
@@ -86,8 +228,7 @@ int report(const Instance<S>& instance, const Options& options) {
     for (int s : states) out += (out.empty() ? "" : ", ") + name(s);
     return out;
   };
-  bool violated = false;
-  for (const auto& row : a.theorems) violated = violated || !row.holds;
+  const bool violated = any_violated(a.theorems);
   std::size_t transitions = 0;
   for (const auto& row : mdp.transitions) transitions += row.size();
 
@@ -119,17 +260,17 @@ int report(const Instance<S>& instance, const Options& options) {
       out["strong_eps"] = nullptr;
     }
     out["data_star"] = {{"source", a.data_star.source},
-                        {"optimal", !a.data_star_not_optimal},
+                        {"optimal", truth_key(a.data_star_optimal.optimal)},
                         {"weak_eps", value(a.olc_star.weak_eps)}};
     if (options.chunks) out["data_star"]["strong_eps"] = value(a.olc_star.strong_eps);
-    if (a.data_star_not_optimal) out["data_star"]["not_optimal"] = *a.data_star_not_optimal;
+    if (!a.data_star_optimal.witness.empty()) out["data_star"]["optimality_witness"] = a.data_star_optimal.witness;
+    out["data_obeys_dynamics"] = {{"empirical", a.dynamics.empirical}, {"tv", value(a.dynamics.tv)}};
     // The data's other properties (where they apply).
     out["eps_deterministic"] = value(a.determinism.eps);
     out["shortcut_theta"] = value(a.shortcuts.theta);
-    if (instance.n > 1) {
-      out["delta_n"] = value(a.suboptimality.delta);
-      out["delta_tilde_n"] = value(a.suboptimality.delta_tilde);
-    }
+    // def:suboptdata-complete defines both for every n >= 1.
+    out["delta_n"] = value(a.suboptimality.delta);
+    out["delta_tilde_n"] = value(a.suboptimality.delta_tilde);
     if (options.chunks) {
       out["theta_L"] = value(a.local_variability.theta);
       out["theta_G"] = value(a.global_variability.theta);
@@ -189,22 +330,8 @@ int report(const Instance<S>& instance, const Options& options) {
       uncovered["V_plus_ac"] = list(a.v_plus_ac.uncovered), uncovered["V_bullet"] = list(a.v_bullet.uncovered);
     out["uncovered_states"] = uncovered;
     json theorems = json::object();
-    for (const auto& row : a.theorems) {
-      json t;
-      t["statement"] = row.statement;
-      t["evaluated"] = row.evaluated;
-      t["hypotheses_hold"] = row.hypotheses_hold;
-      t["hypotheses"] = row.hypotheses;
-      t["bound"] = value(row.bound);
-      t["actual"] = row.actual.lo == row.actual.hi ? value(row.actual.lo)
-                                                   : json{{"lo", value(row.actual.lo)}, {"hi", value(row.actual.hi)}};
-      t["holds"] = row.holds;
-      t["holds_for_every_uncovered_choice"] = row.certain;
-      t["informational"] = row.informational;
-      if (row.witness >= 0) t["witness_state"] = name(row.witness);
-      if (!row.note.empty()) t["note"] = row.note;
-      theorems[row.label] = t;
-    }
+    for (const auto& row : a.theorems) theorems[row.label] = row_json(row, name);
+    out["summary"] = summary_json(a.theorems);
     out["theorems"] = theorems;
     std::cout << out.dump(2) << "\n";
     return violated ? exit_violated : 0;
@@ -212,6 +339,7 @@ int report(const Instance<S>& instance, const Options& options) {
 
   std::ostringstream text;
   text << "olc_check " << options.file << "\n";
+  text << "  verdict: " << summary_line(a.theorems) << "\n";
   text << "  scalar: " << options.scalar
        << (options.scalar == "mpfr" ? " (" + std::to_string(options.digits) + " digits)" : std::string()) << "\n";
   text << "  MDP: " << mdp.num_states() << " states, " << mdp.num_actions() << " actions, " << transitions
@@ -235,9 +363,15 @@ int report(const Instance<S>& instance, const Options& options) {
   } else {
     text << "  strong eps_h: not computed (--no-chunks)\n";
   }
+  if (a.dynamics.empirical)
+    text << "  assumption:data (next states follow T given the history): the recorded data is " << show(a.dynamics.tv)
+         << " in total variation from T at worst\n";
   text << "  D* (" << a.data_star.source << "): "
-       << (a.data_star_not_optimal ? "NOT collected by an optimal policy: " + *a.data_star_not_optimal
-                                   : std::string("collected by an optimal policy"))
+       << (a.data_star_optimal.optimal == Truth::yes
+               ? std::string("collected by an optimal policy")
+               : std::string(a.data_star_optimal.optimal == Truth::no ? "NOT collected by an optimal policy: "
+                                                                      : "optimal within rounding only: ") +
+                     a.data_star_optimal.witness)
        << "; weak eps_h = " << show(a.olc_star.weak_eps);
   if (options.chunks) text << ", strong eps_h = " << show(a.olc_star.strong_eps);
   // Every state when there are few; else the support (--json has them all).
@@ -246,9 +380,8 @@ int report(const Instance<S>& instance, const Options& options) {
     if (mdp.num_states() <= 40 || a.olc.per_state.count(s)) shown.push_back(s);
   text << "\n  T is " << show(a.determinism.eps) << "-deterministic; free of theta_h-stochastic shortcuts (def:ss, "
        << "discounted) with theta_h = " << show(a.shortcuts.theta) << "\n";
-  if (instance.n > 1)
-    text << "  n-step sub-optimality (n = " << instance.n << "): delta_n = " << show(a.suboptimality.delta)
-         << ", delta~_n = " << show(a.suboptimality.delta_tilde) << "\n";
+  text << "  n-step sub-optimality (n = " << instance.n << "): delta_n = " << show(a.suboptimality.delta)
+       << ", delta~_n = " << show(a.suboptimality.delta_tilde) << "\n";
   if (options.chunks) {
     text << "  optimality variability (def:opt-var): theta_L = " << show(a.local_variability.theta)
          << ", theta_G = " << show(a.global_variability.theta) << "\n";
@@ -291,32 +424,8 @@ int report(const Instance<S>& instance, const Options& options) {
   if (options.chunks) uncovered_line("V+_ac", a.v_plus_ac), uncovered_line("V-bullet", a.v_bullet);
   uncovered_line("V+_n", a.v_plus_n);
   text << "\nTheorem panel (bound beside what this instance shows; in reward units)\n";
-  for (const auto& row : a.theorems) {
-    text << "  " << row.label << ": " << row.statement << "\n";
-    text << "    hypotheses " << (row.hypotheses_hold ? "hold" : "do NOT hold") << ": " << row.hypotheses << "\n";
-    if (!row.evaluated) {
-      text << "    not evaluated: " << row.note << "\n";
-      continue;
-    }
-    if (row.informational) {
-      text << "    attained " << show_range(row.actual);
-      if (row.witness >= 0) text << " at " << name(row.witness);
-      text << "   (a tightness result: nothing to violate)\n";
-      if (!row.note.empty()) text << "    note: " << row.note << "\n";
-      continue;
-    }
-    text << "    " << (row.lower_bound ? "lower bound " : "bound ") << show(row.bound) << "   actual "
-         << show_range(row.actual);
-    if (row.witness >= 0) text << " at " << name(row.witness);
-    if (!row.holds)
-      text << "   VIOLATED: a counterexample to the paper";
-    else if (row.hypotheses_hold && row.certain)
-      text << "   holds";
-    else if (row.hypotheses_hold)
-      text << "   holds for some choices at uncovered states, not for all";
-    text << "\n";
-    if (!row.note.empty()) text << "    note: " << row.note << "\n";
-  }
+  text << "  " << summary_line(a.theorems) << "\n";
+  for (const auto& row : a.theorems) panel_text(text, row, name);
   std::cout << text.str();
   return violated ? exit_violated : 0;
 }
@@ -328,8 +437,9 @@ int main(int argc, char** argv) {
       "olc_check: exact analysis of a tabular MDP and its offline data against the theory of action-chunking "
       "Q-learning (\"Decoupled Q-Chunking\"): open-loop consistency, every value the theory speaks of, and each "
       "theorem's bound beside what the instance shows.\n"
-      "Exit codes: 0 success; 2 bad input or a limit exceeded (nothing else printed); 3 a theorem's computed "
-      "hypotheses hold and its bound is VIOLATED (a counterexample to the paper)."};
+      "Exit codes: 0 success; 2 bad input or a limit exceeded (nothing else printed); 3 a result's computed "
+      "hypotheses hold and its bound is certainly VIOLATED, beyond the certified error bound in the floating modes "
+      "(a counterexample to the paper; never for a row undecided within rounding)."};
   Options options;
   app.add_option("file", options.file, "instance in the olc-mdp/1 JSON format (docs/input-format.md)")->required();
   app.add_option("--scalar", options.scalar,
@@ -349,6 +459,10 @@ int main(int argc, char** argv) {
       "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
       "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
   app.add_flag("--json", options.json_output, "print one JSON object (olc-report/1) instead of the readable report");
+  app.add_flag(
+      "--no-exact-recheck", [&](std::int64_t) { options.exact_recheck = false; },
+      "in the floating modes, leave rows undecided within rounding as they are instead of re-deciding them in exact "
+      "arithmetic (done by default on instances of at most 200 states and 20000 supported chunks)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -359,12 +473,20 @@ int main(int argc, char** argv) {
     ReadOptions read_options;
     if (options.scalar != "exact") read_options.sum_tolerance = Rational(1, 1000000000);
     auto exact = read_instance_file(options.file, read_options);
-    if (options.scalar == "exact") return report(exact, options);
+    if (options.scalar == "exact") return report(exact, options, nullptr);
+    // The exact re-check of undecided rows needs the input's sums to be
+    // exactly 1 (the floating modes accept them within 1e-9).
+    std::optional<Instance<Rational>> strict;
+    try {
+      strict = read_instance_file(options.file);
+    } catch (const InputError&) {
+    }
+    const Instance<Rational>* recheck = strict ? &*strict : nullptr;
     if (options.scalar == "mpfr") {
       Mpfr::default_precision(static_cast<unsigned>(options.digits));
-      return report(convert_instance<Mpfr>(exact), options);
+      return report(convert_instance<Mpfr>(exact), options, recheck);
     }
-    return report(convert_instance<double>(exact), options);
+    return report(convert_instance<double>(exact), options, recheck);
   } catch (const InputError& e) {
     std::cerr << "olc_check: " << options.file << ": " << e.path << ": " << e.what() << "\n";
     return exit_bad_input;

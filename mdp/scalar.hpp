@@ -42,6 +42,19 @@ constexpr bool is_exact() {
   return std::is_same_v<S, Rational>;
 }
 
+// The unit roundoff u of the scalar: every floating operation x op y returns
+// (x op y)(1 + d) with |d| <= u (0 for exact rationals). The error bounds of
+// docs/verdicts.md are multiples of it.
+template <class S>
+S unit_roundoff() {
+  if constexpr (std::is_same_v<S, double>)
+    return std::ldexp(1.0, -53);
+  else if constexpr (std::is_same_v<S, Mpfr>)
+    return boost::multiprecision::pow(Mpfr(10), 1 - static_cast<int>(Mpfr::default_precision()));
+  else
+    return S(0);
+}
+
 // Exact text: "p/q" for rationals, all significant digits for floats.
 std::string to_text(const Rational& x);
 std::string to_text(const Mpfr& x);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mdp/chunk_tree.hpp"
+#include "properties/verdict.hpp"
 #include "solvers/optimal.hpp"
 
 namespace olc {
@@ -19,21 +20,27 @@ struct DataStar {
   std::string source;  // "data_star", "optimal components" or "default"
 };
 
+// D's components flagged `optimal` with positive weight, renormalised: D* of
+// thm:optvar and thm:ssf-bound, and D*'s default when no data_star is given.
+template <class S>
+DataDistribution<S> flagged_optimal_components(const DataDistribution<S>& data) {
+  DataDistribution<S> flagged;
+  flagged.json_path = data.json_path;
+  S total(0);
+  for (const auto& c : data.components)
+    if (c.optimal && c.weight != S(0)) flagged.components.push_back(c), total += c.weight;
+  for (auto& c : flagged.components) c.weight /= total;
+  return flagged;
+}
+
 // data_star when given; else D's components flagged optimal; else the
 // documented default: the optimal policy (lowest-index greedy action at each
 // state) started from P_D(s_t).
 template <class S>
 DataStar<S> resolve_data_star(const Instance<S>& instance, const OptimalValues<S>& opt) {
   if (instance.data_star) return {*instance.data_star, "data_star"};
-  DataDistribution<S> flagged;
-  flagged.json_path = instance.data.json_path;
-  S total(0);
-  for (const auto& c : instance.data.components)
-    if (c.optimal) flagged.components.push_back(c), total += c.weight;
-  if (!flagged.components.empty()) {
-    for (auto& c : flagged.components) c.weight /= total;
-    return {flagged, "optimal components"};
-  }
+  auto flagged = flagged_optimal_components(instance.data);
+  if (!flagged.components.empty()) return {flagged, "optimal components"};
   const auto& mdp = instance.mdp;
   Component<S> c;
   c.name = "default D* (greedy optimal policy from P_D(s_t))";
@@ -54,23 +61,45 @@ DataStar<S> resolve_data_star(const Instance<S>& instance, const OptimalValues<S
 }
 
 // "Collected by an optimal policy": every action the data plays, at every
-// state where it plays it within a segment, attains V* there. Returns a
-// description of the first offending (state, action), or nullopt.
+// state where it plays it within a segment, attains V* there. In the floating
+// modes an action is certainly optimal only where the candidates within
+// rounding are indistinguishable (OptimalValues::greedy_certain), and
+// certainly not optimal where it is outside them.
+struct OptimalityCheck {
+  Truth optimal = Truth::yes;
+  std::string witness;  // the first offending (state, action), or the first one undecided
+};
+
 template <class S>
-std::optional<std::string> not_optimal_witness(const Mdp<S>& mdp, const DataDistribution<S>& data, int length,
-                                               const OptimalValues<S>& opt) {
+OptimalityCheck collected_optimally(const Mdp<S>& mdp, const DataDistribution<S>& data, int length,
+                                    const OptimalValues<S>& opt) {
+  OptimalityCheck out;
   for (int s : support_states(data)) {
     auto m = data_marginals(mdp, data, s, length);
     for (std::size_t k = 0; k < m.state_action.size(); ++k)
       for (const auto& [xa, p] : m.state_action[k]) {
         if (p == S(0)) continue;
-        const auto& g = opt.greedy[static_cast<std::size_t>(xa.first)];
-        if (std::find(g.begin(), g.end(), xa.second) == g.end())
-          return "action '" + mdp.action_names[static_cast<std::size_t>(xa.second)] + "' at state '" +
-                 mdp.state_names[static_cast<std::size_t>(xa.first)] + "' (step " + std::to_string(k) +
-                 " of a segment from '" + mdp.state_names[static_cast<std::size_t>(s)] + "') is not optimal";
+        const auto x = static_cast<std::size_t>(xa.first);
+        const auto& g = opt.greedy[x];
+        const bool listed = std::find(g.begin(), g.end(), xa.second) != g.end();
+        if (listed && opt.greedy_certain[x]) continue;
+        std::string where = "action '" + mdp.action_names[static_cast<std::size_t>(xa.second)] + "' at state '" +
+                            mdp.state_names[x] + "' (step " + std::to_string(k) + " of a segment from '" +
+                            mdp.state_names[static_cast<std::size_t>(s)] + "')";
+        if (!listed) return {Truth::no, where + " is not optimal"};
+        if (out.optimal == Truth::yes)
+          out = {Truth::undecided, where + " is optimal within rounding only (a near-tie)"};
       }
   }
+  return out;
+}
+
+// The certain failures of collected_optimally, as a witness (exact callers).
+template <class S>
+std::optional<std::string> not_optimal_witness(const Mdp<S>& mdp, const DataDistribution<S>& data, int length,
+                                               const OptimalValues<S>& opt) {
+  auto check = collected_optimally(mdp, data, length, opt);
+  if (check.optimal == Truth::no) return check.witness;
   return std::nullopt;
 }
 
@@ -108,17 +137,21 @@ std::optional<std::string> state_support_gap(const Mdp<S>& mdp, const DataDistri
   return std::nullopt;
 }
 
-// The coverage that the proof of thm:optvar uses without stating it
-// (reports/errata/thm_optvar.md): starting from supp(P_D*(s_t)), every state
-// pi-bullet can step to (any action where it is free, every tie) and every
-// s_{t+h} of D's segments stays inside supp(P_D*(s_t)). Returns the first
-// state outside, or nullopt.
+// Starting from supp(P_D*(s_t)), the first state outside it that closed-loop
+// execution of pi-bullet can step to (every tie; any available action where
+// pi-bullet is undefined), and, with `data`, that an s_{t+h} of D's segments
+// reaches; nullopt when there is none.
+// - Without `data`: the scope of thm:suboptdqc as corrected
+//   (reports/errata/thm_suboptdqc.md): execution stays in supp(P_D*(s_t)).
+// - With `data`: the coverage the proof of thm:optvar uses without stating it
+//   (reports/errata/thm_optvar.md).
 template <class S>
-std::optional<int> star_coverage_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
+std::optional<int> star_coverage_gap(const Mdp<S>& mdp, const DataDistribution<S>* data,
                                      const DataDistribution<S>& star, int h,
                                      const std::map<int, std::vector<int>>& bullet) {
   auto star_starts = start_distribution(star);
-  auto data_starts = start_distribution(data);
+  StateDistribution<S> data_starts;
+  if (data) data_starts = start_distribution(*data);
   std::set<int> seen;
   std::deque<int> queue;
   for (const auto& [s, p] : star_starts) seen.insert(s), queue.push_back(s);
@@ -133,8 +166,8 @@ std::optional<int> star_coverage_gap(const Mdp<S>& mdp, const DataDistribution<S
       if (it != bullet.end() && std::find(it->second.begin(), it->second.end(), a) == it->second.end()) continue;
       for (const auto& t : mdp.next(s, a)) next.push_back(t.next);
     }
-    if (data_starts.count(s)) {
-      const auto marginals = data_marginals(mdp, data, s, h);
+    if (data && data_starts.count(s)) {
+      const auto marginals = data_marginals(mdp, *data, s, h);
       for (const auto& [x, q] : marginals.state[static_cast<std::size_t>(h)])
         if (q != S(0)) next.push_back(x);
     }
@@ -142,6 +175,13 @@ std::optional<int> star_coverage_gap(const Mdp<S>& mdp, const DataDistribution<S
       if (seen.insert(x).second) queue.push_back(x);
   }
   return std::nullopt;
+}
+
+template <class S>
+std::optional<int> star_coverage_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
+                                     const DataDistribution<S>& star, int h,
+                                     const std::map<int, std::vector<int>>& bullet) {
+  return star_coverage_gap(mdp, &data, star, h, bullet);
 }
 
 }  // namespace olc

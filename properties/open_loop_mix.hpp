@@ -8,11 +8,11 @@
 // Solving eq:ssf-bound-c2 for alpha at one state gives the least
 //   alpha(s) = (1 - beta) alpha_hat / (beta + (1 - beta) alpha_hat)
 // (the bar-alpha of thm:ssfb-app); alpha = max_s alpha(s). The definition
-// asks one beta for every s_t: `beta_constant` says whether beta(s) is; with
-// a varying beta(s), alpha here uses each state's own beta(s), which is what
-// the proof uses at each s_t. Whether D* is optimal and D° strongly OLC is
-// computed by the callers (not_optimal_witness, open_loop_consistency on
-// star() / open_loop()).
+// asks one beta for every s_t: D is alpha-open-loop mixed (with D* and D° the
+// flagged components) only when beta(s) is the same at every s_t of
+// supp(P_D(s_t)); `beta_low`/`beta_high` are its extremes, and the callers
+// decide (in the floating modes within rounding) whether they are equal.
+// Whether D* is optimal and D° strongly OLC is computed by the callers too.
 #pragma once
 
 #include <map>
@@ -39,8 +39,10 @@ struct OpenLoopMix {
   std::map<int, OpenLoopMixAtState<S>> per_state;
   S alpha{0};
   int alpha_state = -1;
-  bool beta_constant = true;
-  S beta{0};  // beta at alpha_state (the constant beta when beta_constant)
+  bool beta_constant = true;  // beta(s) equal at every start state (exactly as computed)
+  S beta{0};                  // beta at alpha_state (the constant beta when beta_constant)
+  S beta_low{0}, beta_high{0};
+  int beta_low_state = -1, beta_high_state = -1;
 };
 
 template <class S>
@@ -92,6 +94,8 @@ OpenLoopMix<S> open_loop_mix(const Mdp<S>& mdp, const DataDistribution<S>& data,
       out.beta = at.beta;
     else if (at.beta != out.beta)
       out.beta_constant = false;
+    if (first || at.beta < out.beta_low) out.beta_low = at.beta, out.beta_low_state = s;
+    if (first || at.beta > out.beta_high) out.beta_high = at.beta, out.beta_high_state = s;
     if (out.alpha_state < 0 || at.alpha > out.alpha) out.alpha = at.alpha, out.alpha_state = s;
     first = false;
     out.per_state.emplace(s, at);

@@ -12,8 +12,8 @@ cat <<'HEAD'
 # Errata of "Decoupled Q-Chunking" (theory sections)
 
 Every place where the paper's construction, proof or statement, as written,
-does not meet its own statement, with the passage (line numbers refer to
-`shared/seeds/000_427187043c95512c.txt`), the reading that works, and the test
+does not meet its own statement, with the passage (line numbers refer to the
+LaTeX source of "Decoupled Q-Chunking"), the reading that works, and the test
 that shows it. Results found **false as written** are stated with their
 counterexample, kept as a test, and the test asserts the corrected statement.
 
@@ -32,7 +32,7 @@ This file is assembled from `reports/errata/<label>.md` by
 | thm:suboptact | holds (no violation found); D* must be optimal, as the proof uses |
 | thm:suboptactight | the construction is inconsistent (a state never defined, a silent policy, D* not strongly OLC); the corrected reading attains the closed form on part of the range; **false near gamma = 1**, where the closed form exceeds 1/(1-gamma) |
 | thm:compare | **false as written**: its stated hypotheses are not enough; holds with thm:suboptact's |
-| thm:suboptdqc | **false as written** when closed-loop execution leaves the data; holds when it stays in supp(P_D*(s_t)) |
+| thm:suboptdqc | **false as written**, with pi-bullet defined along the whole path (a deterministic counterexample that leaves supp(P_D*(s_t)) but not the data); holds when execution stays in supp(P_D*(s_t)) |
 | thm:optvar | **false as written**: the min(thL, thG) term comes from a reversed inequality, and the proof needs an unstated coverage of D*; (thL + thG)/((1-gamma)(1-gamma^h)) holds and is attained |
 | thm:optvartight | holds after corrections on part of its range; false where bound - sigma > 1/(1-gamma); lemma:optvar-2's V* - V*_ac >= c/(1-gamma) is false |
 | thm:ddyn-con | holds; the constant 3 can be 2 |

@@ -58,7 +58,8 @@ std::map<int, S> restrict_to(const std::vector<S>& value, const std::map<int, S>
 
 // thm:bcvbias: Vhat_ac(s) = E_{P_D(.|s)}[R_{t:t+h} + gamma^h Vhat_ac(s_{t+h})] on supp(P_D(s_t)).
 template <class S>
-std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
+std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
+                                       S* error_bound = nullptr) {
   auto starts = start_distribution(data);
   SemiMdp<S> model;
   model.options.resize(static_cast<std::size_t>(mdp.num_states()));
@@ -71,7 +72,9 @@ std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution
   });
   for (std::size_t i = 0; i < support.size(); ++i)
     model.options[static_cast<std::size_t>(support[i])].push_back(options[i]);
-  return detail::restrict_to(solve_semi_mdp(model, true).value, starts);
+  auto solution = solve_semi_mdp(model, true);
+  if (error_bound) *error_bound = solution.error_bound;
+  return detail::restrict_to(solution.value, starts);
 }
 
 // thm:bcvbias: V_ac, the true value of s_t -> P_D(a_{t:t+h} | s_t) executed
@@ -104,6 +107,10 @@ struct ChunkedFixedPoint {
   std::map<int, std::vector<std::vector<int>>> best;  // pi+_ac: every tied argmax chunk
   std::map<int, S> V;                                 // Vhat+_ac
   S error_bound{0};
+  // Every listed tie is certainly a tie: always in exact mode; in the floating
+  // modes when the chunks tied within rounding have the same nominal option.
+  // Else `best` may hold near-ties too (a superset of the exact ties).
+  bool ties_certain = true;
 };
 
 // eq:acp: Qhat+_ac(s, c) = E_{P_D(.|s, c)}[R_{t:t+h} + gamma^h max_{c'} Qhat+_ac(s_{t+h}, c')]
@@ -138,10 +145,17 @@ ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataDistributi
   for (auto& [s, entries] : out.chunks) {
     S best = solution.value[static_cast<std::size_t>(s)];
     out.V[s] = best;
+    const Option<S>* first_tie = nullptr;
     for (auto& e : entries) {
       e.q = option_value(e.nominal, solution.value);
       out.Q[s][e.actions] = e.q;
-      if (abs_value(e.q - best) <= tie) out.best[s].push_back(e.actions);
+      if (abs_value(e.q - best) <= tie) {
+        if (!first_tie)
+          first_tie = &e.nominal;
+        else if (!same_option(e.nominal, *first_tie))
+          out.ties_certain = false;
+        out.best[s].push_back(e.actions);
+      }
     }
   }
   return out;
@@ -163,6 +177,9 @@ struct OptimalChunkValues {
   std::vector<S> V;                    // V*_ac(s)
   std::vector<std::vector<int>> best;  // an optimal chunk per state
   std::uint64_t nodes = 0;             // prefix-tree nodes visited (pruning effect)
+  // Floating modes: the evaluation's certified error plus what the improvement
+  // tolerance can leave unimproved, tolerance / (1 - gamma^h).
+  S error_bound{0};
 };
 
 // corollary:vb: V*_ac, the best stationary policy over all A^h chunks executed
@@ -265,7 +282,11 @@ OptimalChunkValues<S> optimal_chunk_value(const Mdp<S>& mdp, int h, std::uint64_
         changed = true;
       }
     }
-    if (!changed) break;
+    if (!changed) {
+      if constexpr (!is_exact<S>())
+        out.error_bound = certified_error(model, value, true) + tolerance / (S(1) - power(mdp.gamma, h));
+      break;
+    }
   }
   out.V = value;
   out.best = choice;
@@ -278,6 +299,7 @@ struct NStepFixedPoint {
   std::map<int, std::vector<int>> best;  // pi+_n: every tied argmax action
   std::map<int, S> V;                    // Vhat+_n
   S error_bound{0};
+  bool ties_certain = true;  // as ChunkedFixedPoint::ties_certain
 };
 
 // eq:nsp: Qhat+_n(s, a) = E_{P_D(.|s, a)}[R_{t:t+n} + gamma^n max_a' Qhat+_n(s_{t+n}, a')].
@@ -309,10 +331,18 @@ NStepFixedPoint<S> nstep_fixed_point(const Mdp<S>& mdp, const DataDistribution<S
   for (const auto& [s, actions] : option_action) {
     S best = solution.value[static_cast<std::size_t>(s)];
     out.V[s] = best;
+    const Option<S>* first_tie = nullptr;
     for (std::size_t i = 0; i < actions.size(); ++i) {
-      S q = option_value(model.options[static_cast<std::size_t>(s)][i], solution.value);
+      const auto& option = model.options[static_cast<std::size_t>(s)][i];
+      S q = option_value(option, solution.value);
       out.Q[{s, actions[i]}] = q;
-      if (abs_value(q - best) <= tie) out.best[s].push_back(actions[i]);
+      if (abs_value(q - best) <= tie) {
+        if (!first_tie)
+          first_tie = &option;
+        else if (!same_option(option, *first_tie))
+          out.ties_certain = false;
+        out.best[s].push_back(actions[i]);
+      }
     }
   }
   return out;

@@ -12,9 +12,27 @@ template <class S>
 struct OptimalValues {
   std::vector<S> V;                      // V*(s)
   std::vector<S> Q;                      // Q*(s, a) at mdp.index(s, a); unavailable actions hold 0
-  std::vector<std::vector<int>> greedy;  // per state, every action attaining V*(s)
-  S error_bound{0};                      // certified sup-norm error (double only)
+  std::vector<std::vector<int>> greedy;  // per state, every action attaining V*(s) (floating: within rounding)
+  // Per state: every action listed in greedy certainly attains V*(s). Always
+  // in exact mode; in the floating modes when the candidates within rounding
+  // are indistinguishable (same reward and successor law), since the argmax
+  // is among them.
+  std::vector<char> greedy_certain;
+  S error_bound{0};  // certified sup-norm error (floating modes)
 };
+
+// Two actions with the same reward and successor law have the same Q* in
+// exact arithmetic, whatever the rounding.
+template <class S>
+bool same_action_data(const Mdp<S>& mdp, int s, int a, int b) {
+  if (mdp.reward(s, a) != mdp.reward(s, b)) return false;
+  const auto& x = mdp.next(s, a);
+  const auto& y = mdp.next(s, b);
+  if (x.size() != y.size()) return false;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i].next != y[i].next || x[i].probability != y[i].probability) return false;
+  return true;
+}
 
 // The semi-MDP whose options are the primitive actions, tagged by action.
 template <class S>
@@ -42,18 +60,29 @@ OptimalValues<S> optimal_values(const Mdp<S>& mdp) {
   out.error_bound = solution.error_bound;
   out.Q.assign(static_cast<std::size_t>(mdp.num_states() * mdp.num_actions()), S(0));
   out.greedy.resize(static_cast<std::size_t>(mdp.num_states()));
-  // Ties: exact equality in exact mode; in double within the certified error
-  // of both sides plus the comparison tolerance.
+  out.greedy_certain.assign(static_cast<std::size_t>(mdp.num_states()), 1);
+  // Ties: exact equality in exact mode; in the floating modes within the
+  // certified error of both sides plus the comparison tolerance, so that the
+  // list contains every exactly optimal action (and never is empty).
   const S tie = S(2) * out.error_bound * (S(1) + mdp.gamma) + improvement_tolerance<S>();
-  for (int s = 0; s < mdp.num_states(); ++s)
+  for (int s = 0; s < mdp.num_states(); ++s) {
+    auto& greedy = out.greedy[static_cast<std::size_t>(s)];
+    int argmax = -1;
     for (int a = 0; a < mdp.num_actions(); ++a) {
       if (!mdp.available(s, a)) continue;
       S q = mdp.reward(s, a);
       for (const auto& t : mdp.next(s, a)) q += mdp.gamma * t.probability * out.V[static_cast<std::size_t>(t.next)];
       out.Q[mdp.index(s, a)] = q;
-      if (abs_value(q - out.V[static_cast<std::size_t>(s)]) <= tie)
-        out.greedy[static_cast<std::size_t>(s)].push_back(a);
+      if (argmax < 0 || q > out.Q[mdp.index(s, argmax)]) argmax = a;
+      if (is_exact<S>() ? q == out.V[static_cast<std::size_t>(s)]
+                        : abs_value(q - out.V[static_cast<std::size_t>(s)]) <= tie)
+        greedy.push_back(a);
     }
+    if (greedy.empty() && argmax >= 0) greedy.push_back(argmax);
+    if constexpr (!is_exact<S>())
+      for (int a : greedy)
+        if (!same_action_data(mdp, s, greedy.front(), a)) out.greedy_certain[static_cast<std::size_t>(s)] = 0;
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <boost/multiprecision/eigen.hpp>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -46,6 +47,13 @@ S improvement_tolerance() {
     return boost::multiprecision::pow(Mpfr(10), -static_cast<int>(Mpfr::default_precision()) + 10);
   else
     return S(0);
+}
+
+// Options with the same reward, discount and law have the same value in
+// exact arithmetic, whatever the rounding (a tie that is certainly a tie).
+template <class S>
+bool same_option(const Option<S>& a, const Option<S>& b) {
+  return a.reward == b.reward && a.discount == b.discount && a.next == b.next;
 }
 
 template <class S>
@@ -150,12 +158,51 @@ inline SemiMdpSolution<double> value_iteration(const SemiMdp<double>& model, boo
 
 }  // namespace detail
 
+// A posteriori error bound in the floating modes (docs/verdicts.md): B, the
+// model's Bellman operator (max or min over options, or the fixed `choice`),
+// is a d-contraction with d the largest discount, so |V - V_exact| <=
+// |BV - V| / (1 - d), V_exact the fixed point of the model as stored. The
+// rounding of computing BV itself is bounded in the standard model: an option
+// value sums m + 2 terms, each within (m + 3) u of exact. 0 in exact mode.
+template <class S>
+S certified_error(const SemiMdp<S>& model, const std::vector<S>& value, bool maximize,
+                  const std::vector<int>* choice = nullptr) {
+  if constexpr (is_exact<S>()) {
+    return S(0);
+  } else {
+    const S u = unit_roundoff<S>();
+    S d(0), largest(0), residual(0), rounding(0);
+    for (const auto& v : value) largest = std::max(largest, abs_value(v));
+    for (int s = 0; s < model.size(); ++s) {
+      const auto& options = model.options[static_cast<std::size_t>(s)];
+      if (options.empty()) continue;
+      std::optional<S> best;
+      for (int o = 0; o < static_cast<int>(options.size()); ++o) {
+        const auto& option = options[static_cast<std::size_t>(o)];
+        d = std::max(d, option.discount);
+        rounding = std::max(rounding, S(static_cast<double>(option.next.size() + 3)) * u *
+                                          (abs_value(option.reward) + option.discount * largest));
+        if (choice && (*choice)[static_cast<std::size_t>(s)] != o) continue;
+        S q = option_value(option, value);
+        if (!best || (maximize ? q > *best : q < *best)) best = q;
+      }
+      residual = std::max(residual, abs_value(*best - value[static_cast<std::size_t>(s)]));
+    }
+    if (d >= S(1)) throw std::runtime_error("a model with discount 1 has no certified error bound");
+    return (residual + S(2) * rounding + u * largest) / (S(1) - d);
+  }
+}
+
 template <class S>
 SemiMdpSolution<S> solve_semi_mdp(const SemiMdp<S>& model, bool maximize) {
+  SemiMdpSolution<S> solution;
   if constexpr (std::is_same_v<S, double>)
-    return detail::value_iteration(model, maximize);
+    solution = detail::value_iteration(model, maximize);
   else
-    return detail::policy_iteration(model, maximize);
+    solution = detail::policy_iteration(model, maximize);
+  if constexpr (!is_exact<S>())
+    solution.error_bound = std::max(solution.error_bound, certified_error(model, solution.value, maximize));
+  return solution;
 }
 
 }  // namespace olc

@@ -231,3 +231,56 @@ TEST(OlcCheckJson, DataPropertiesOfTheFork) {
       EXPECT_TRUE(report["theorems"][label].contains(field)) << label << " " << field;
   }
 }
+
+// The floating modes on an exact tie: deterministic T, so D* (the default,
+// an optimal policy) is weakly 0-OLC and corollary:vb's bound is 0, and
+// V* - V~_ac is exactly 0. A bare floating comparison calls the rounding
+// residue (1e-16 in double, 1e-50 in MPFR) a violation; the verdict must be
+// holds or undecided, and the exact re-check decides it (holds).
+TEST(OlcCheckVerdicts, FloatingModesNeverExitThreeOnAnExactTie) {
+  for (const char* gamma : {"7/10", "5/7"}) {
+    const std::string text = std::string(R"({"gamma": ")") + gamma + R"(", "h": 2, "states": ["A", "B", "C"],
+      "actions": ["l", "r"],
+      "transitions": {"A": {"l": {"B": 1}, "r": {"C": 1}}, "B": {"l": {"C": 1}, "r": {"A": 1}},
+                      "C": {"l": {"A": 1}, "r": {"B": 1}}},
+      "rewards": {"A": {"l": "1/3", "r": "1/7"}, "B": {"l": "2/3", "r": "1/9"}, "C": {"l": "1/5", "r": "3/7"}},
+      "data": {"components": [{"weight": 1, "start": {"A": "1/3", "B": "1/3", "C": "1/3"},
+               "policy": {"A": {"l": 1}, "B": {"l": 1}, "C": {"l": 1}}}]}})";
+    auto exact = run_on_text(text, "--json");
+    ASSERT_EQ(exact.exit_code, 0) << exact.err;
+    auto exact_row = nlohmann::json::parse(exact.out)["theorems"]["corollary:vb"];
+    ASSERT_EQ(exact_row["bound"], "0");
+    ASSERT_EQ(exact_row["actual"], "0");
+    ASSERT_EQ(exact_row["verdict"], "holds");
+    for (const char* scalar : {"mpfr", "double"}) {
+      auto plain = run_on_text(text, std::string("--json --no-exact-recheck --scalar ") + scalar);
+      ASSERT_EQ(plain.exit_code, 0) << gamma << " " << scalar << "\n" << plain.err;
+      const auto verdict = nlohmann::json::parse(plain.out)["theorems"]["corollary:vb"]["verdict"];
+      EXPECT_TRUE(verdict == "holds" || verdict == "undecided") << gamma << " " << scalar << " " << verdict;
+      auto rechecked = run_on_text(text, std::string("--json --scalar ") + scalar);
+      ASSERT_EQ(rechecked.exit_code, 0) << gamma << " " << scalar << "\n" << rechecked.err;
+      auto row = nlohmann::json::parse(rechecked.out)["theorems"]["corollary:vb"];
+      EXPECT_EQ(row["verdict"], "holds") << gamma << " " << scalar;
+      if (verdict == "undecided") EXPECT_TRUE(row.contains("recheck")) << gamma << " " << scalar;
+    }
+  }
+}
+
+// def:suboptdata-complete defines delta_n and delta~_n for every n >= 1. At
+// n = 1 the loss Q*(s, a) - E_D[r + gamma V*(s') | s, a] is 0 for data that
+// follows T; these segments see A -> B only while T(A, u) = {B, C} halves.
+// By hand (gamma = 3/4): V*(A) = 6/7, V*(B) = 23/14, so the loss at (A, u)
+// is 6/7 - (3/4)(23/14) = -3/8, and 0 at (B, u) and (C, u).
+TEST(OlcCheckJson, DeltaNAtNEqualsOne) {
+  auto run = run_on_text(R"({"gamma": "3/4", "h": 1, "states": ["A", "B", "C"], "actions": ["u"],
+    "transitions": {"A": {"u": {"B": "1/2", "C": "1/2"}}, "B": {"u": {"A": 1}}, "C": {"u": {"A": 1}}},
+    "rewards": {"B": {"u": 1}},
+    "data": {"segments": [{"states": ["A", "B"], "actions": ["u"]}, {"states": ["B", "A"], "actions": ["u"]},
+                          {"states": ["C", "A"], "actions": ["u"]}]}})",
+                         "--json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto report = nlohmann::json::parse(run.out);
+  EXPECT_EQ(report["n"], 1);
+  EXPECT_EQ(report["delta_n"], "-3/8");
+  EXPECT_EQ(report["delta_tilde_n"], "0");
+}

@@ -8,9 +8,8 @@
 using namespace olc;
 
 namespace {
-const TheoremRow<Rational>& row(const Analysis<Rational>& a, const std::string& label) {
-  for (const auto& r : a.theorems)
-    if (r.label == label) return r;
+const ResultRow<Rational>& row(const Analysis<Rational>& a, const std::string& label) {
+  if (const auto* r = find_row(a, label)) return *r;
   throw std::runtime_error("no panel row " + label);
 }
 }  // namespace
@@ -19,25 +18,31 @@ TEST(TheoremPanel, ForkRowsAreComputedFromTheKernel) {
   auto instance = read_instance_string(test::fork_mdp(test::fork_components));
   auto a = analyse_instance(instance);
   const auto& bias = row(a, "thm:bcvbias");
-  EXPECT_TRUE(bias.hypotheses_hold);
-  EXPECT_EQ(bias.bound, bounds::bcvbias(Rational(9, 10), 2, Rational(1, 2)));
+  EXPECT_EQ(bias.hypotheses_hold, Truth::yes);
+  // gamma eps / ((1-gamma)(1-(1-eps)gamma^h)) at gamma = 9/10, h = 2, eps = 1/2, by hand:
+  // (9/20) / ((1/10)(1 - 81/200)) = (9/20) / (119/2000) = 900/119.
+  EXPECT_EQ(bias.main().bound, Rational(900, 119));
   // |V_ac - Vhat_ac| at A = 45/19 - 225/152 (hand-computed in test_values).
-  EXPECT_EQ(bias.actual.lo, Rational(45, 19) - Rational(225, 152));
-  EXPECT_TRUE(bias.holds);
+  EXPECT_EQ(bias.main().actual.lo, Rational(45, 19) - Rational(225, 152));
+  EXPECT_EQ(bias.verdict, Verdict::holds);
 }
 
-// The VIOLATED path: a deliberately wrong bound (the true one times 1/10) fed
-// to the panel through its test hook must be reported as violated, with the
-// witness state.
+// The VIOLATED path: the panel's own check with a deliberately wrong bound
+// (the true one times 1/10) is decided violated, with the witness state;
+// with hypotheses that fail it is out of scope instead.
 TEST(TheoremPanel, AWrongBoundIsReportedViolated) {
   auto instance = read_instance_string(test::fork_mdp(test::fork_components));
-  AnalysisOptions options;
-  options.bound_factor_for_tests["thm:bcvbias"] = 0.1;
-  auto a = analyse_instance(instance, options);
-  const auto& bias = row(a, "thm:bcvbias");
-  EXPECT_FALSE(bias.holds);
-  EXPECT_EQ(bias.witness, 0);
-  EXPECT_TRUE(row(a, "thm:suboptact").holds);
+  auto a = analyse_instance(instance);
+  auto check = row(a, "thm:bcvbias").main();
+  check.bound /= 10;
+  ASSERT_TRUE(evaluate_check(check, a.support, Truth::yes, [&](int s) {
+    const Rational d = abs_value(a.v_ac.lo[static_cast<std::size_t>(s)] - a.vhat_ac.at(s));
+    return ValueRange<Rational>{d, d};
+  }));
+  EXPECT_EQ(check.verdict, Verdict::violated);
+  EXPECT_EQ(check.witness, 0);
+  EXPECT_EQ(decide(check, Truth::no), Verdict::out_of_scope);
+  EXPECT_EQ(row(a, "thm:suboptact").verdict, Verdict::holds);
 }
 
 // A bound whose hypothesis fails is never reported violated.
@@ -47,13 +52,11 @@ TEST(TheoremPanel, NoViolationWithoutTheHypotheses) {
   auto star = read_instance_string(test::fork_mdp(R"({"components": [{"weight": 1, "start": {"A": 1},
       "policy": {"A": {"u": 1}, "B": {"v": 1}, "C": {"u": 1}}}]})"));
   instance.data_star = star.data;
-  AnalysisOptions options;
-  options.bound_factor_for_tests["corollary:vb"] = 0;
-  auto a = analyse_instance(instance, options);
+  auto a = analyse_instance(instance);
   ASSERT_TRUE(a.data_star_not_optimal.has_value());
   EXPECT_NE(a.data_star_not_optimal->find("'v' at state 'B'"), std::string::npos) << *a.data_star_not_optimal;
-  EXPECT_FALSE(row(a, "corollary:vb").hypotheses_hold);
-  EXPECT_TRUE(row(a, "corollary:vb").holds);
+  EXPECT_EQ(row(a, "corollary:vb").hypotheses_hold, Truth::no);
+  EXPECT_EQ(row(a, "corollary:vb").verdict, Verdict::out_of_scope);
 }
 
 // Rewards outside [0, 1]: r' = (r - min) / range; the bound in user units is
@@ -70,8 +73,8 @@ TEST(TheoremPanel, RewardsOutsideTheUnitIntervalAreRescaled) {
   EXPECT_EQ(b.scale.range, Rational(3));
   for (const auto& label : {"thm:bcvbias", "thm:suboptact"}) {
     // 3r - 2 rescales back to r itself, so bounds and gaps scale by exactly 3.
-    EXPECT_EQ(row(b, label).bound, Rational(3) * row(a, label).bound) << label;
-    EXPECT_EQ(row(b, label).actual.hi, Rational(3) * row(a, label).actual.hi) << label;
+    EXPECT_EQ(row(b, label).main().bound, Rational(3) * row(a, label).main().bound) << label;
+    EXPECT_EQ(row(b, label).main().actual.hi, Rational(3) * row(a, label).main().actual.hi) << label;
   }
 }
 

@@ -1,0 +1,124 @@
+// What the result modules share: the hypotheses that several results state
+// (assumption:data, D* optimal, OLC constants, support inclusions), each built
+// from the facts of properties/facts.hpp in one place, and the evaluation of a
+// closed form with its certified error.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "properties/facts.hpp"
+#include "properties/verdict.hpp"
+
+namespace olc::results {
+
+template <class S>
+std::string state_name(const Analysis<S>& a, int s) {
+  return a.instance->mdp.state_names[static_cast<std::size_t>(s)];
+}
+
+// A constant in the paper's reward scale [0, 1] (value-type constants are
+// computed in the user's units).
+template <class S>
+S in_units(const Analysis<S>& a, const S& x) {
+  return a.scale.range == S(0) ? S(0) : x / a.scale.range;
+}
+
+// assumption:data for D (or D*): the data's next states follow T given the
+// history (properties/data_dynamics.hpp). The standing assumption of the
+// paper's theory section, so a hypothesis of every result.
+template <class S>
+Hypothesis<S> obeys_dynamics(const Analysis<S>& a, bool star) {
+  const auto& d = star ? a.dynamics_star : a.dynamics;
+  std::string who = star ? "D*" : "D";
+  auto h = hypothesis<S>(who + " obeys the dynamics (assumption:data: s_{t+k+1} ~ T given the history)", Truth::yes);
+  if (!d.empirical || d.step < 0) return h;  // rolled out in T by construction, or every history matches T
+  h.holds = is_zero(d.tv, a.errors.probability);
+  const auto& mdp = a.instance->mdp;
+  std::string history;
+  for (std::size_t i = 0; i < d.history_states.size(); ++i)
+    history += (i ? ", " : "") + mdp.state_names[static_cast<std::size_t>(d.history_states[i])] + ", " +
+               mdp.action_names[static_cast<std::size_t>(d.history_actions[i])];
+  h.constant = d.tv;
+  h.error = a.errors.probability;
+  h.witness =
+      "after the history (" + history + ") " + who + "'s next state is " + to_text(d.tv) + " in total variation from T";
+  return h;
+}
+
+template <class S>
+Hypothesis<S> star_optimal(const Analysis<S>& a) {
+  const auto& check = a.data_star_optimal;
+  return hypothesis<S>("D* (" + a.data_star.source + ") is collected by an optimal policy", check.optimal,
+                       check.witness);
+}
+
+template <class S>
+Hypothesis<S> flagged_star_optimal(const Analysis<S>& a) {
+  if (a.flagged.components.empty())
+    return hypothesis<S>("D has a component flagged optimal (D*)", Truth::no, "no component is flagged optimal");
+  return hypothesis<S>("D* (the components flagged optimal) is collected by an optimal policy",
+                       a.flagged_optimal.optimal, a.flagged_optimal.witness);
+}
+
+template <class S>
+Hypothesis<S> olc_constant(const std::string& who, bool strong, const OlcResult<S>& olc, const Analysis<S>& a) {
+  return constant_hypothesis<S>(who + (strong ? " strongly" : " weakly") + " eps_h-OLC (def:olc)",
+                                strong ? olc.strong_eps : olc.weak_eps, a.errors.probability);
+}
+
+template <class S>
+Hypothesis<S> chunk_support(const Analysis<S>& a) {
+  return hypothesis<S>("supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h}))",
+                       a.chunk_support_gap ? Truth::no : Truth::yes, a.chunk_support_gap.value_or(""));
+}
+
+// A property that holds for a superset of pi+_ac's ties holds for the exact
+// ties; one that fails only through near-ties of the floating modes is
+// undecided (ChunkedFixedPoint::ties_certain).
+template <class S>
+Truth through_ties(const Analysis<S>& a, bool fails) {
+  if (!fails) return Truth::yes;
+  return a.fixed_point.ties_certain ? Truth::no : Truth::undecided;
+}
+
+// The error of a value computed by a solver with certified error `solver`.
+template <class S>
+S value_error(const Analysis<S>& a, const S& solver) {
+  return a.errors.value(solver);
+}
+
+// An interval's end has no constraint beyond its constants' own.
+template <class S>
+S unbounded() {
+  return S(1e300);
+}
+
+// bound = range * f(constants), with its error propagated from the constants'
+// errors (properties/verdict.hpp, propagated_error); `low`/`high` keep the
+// constants in their domains.
+template <class S, class F>
+void set_bound(Check<S>& check, const Analysis<S>& a, F f, const std::vector<S>& constants,
+               const std::vector<S>& errors, const std::vector<S>& low, const std::vector<S>& high,
+               bool in_reward_units = true) {
+  const S scale = in_reward_units ? a.scale.range : S(1);
+  check.bound = scale * f(constants);
+  check.bound_error = scale * propagated_error<S>(f, constants, errors, low, high);
+}
+
+// V*(s) - e(s) over an executed value's interval, and its error.
+template <class S>
+auto gap_to_optimal(const Analysis<S>& a, const ExecutedValue<S>& e) {
+  return [&a, &e](int s) {
+    const auto i = static_cast<std::size_t>(s);
+    return ValueRange<S>{a.optimal.V[i] - e.hi[i], a.optimal.V[i] - e.lo[i]};
+  };
+}
+
+template <class S>
+S gap_error(const Analysis<S>& a, const ExecutedValue<S>& e) {
+  return value_error(a, a.optimal.error_bound) + value_error(a, e.error_bound);
+}
+
+}  // namespace olc::results
