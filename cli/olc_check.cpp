@@ -33,6 +33,7 @@ json value(double x) { return x; }
 
 template <class S>
 json interval(const ExecutedValue<S>& e, int s) {
+  if (e.lo.empty()) return nullptr;  // not evaluated (the report's not_evaluated says why)
   if (e.exact_at(s)) return value(e.lo[static_cast<std::size_t>(s)]);
   return json{{"lo", value(e.lo[static_cast<std::size_t>(s)])}, {"hi", value(e.hi[static_cast<std::size_t>(s)])}};
 }
@@ -52,6 +53,7 @@ std::string show(const S& x) {
 
 template <class S>
 std::string show_interval(const ExecutedValue<S>& e, int s) {
+  if (e.lo.empty()) return "not evaluated";
   if (e.exact_at(s)) return show(e.lo[static_cast<std::size_t>(s)]);
   return "[" + show(e.lo[static_cast<std::size_t>(s)]) + ", " + show(e.hi[static_cast<std::size_t>(s)]) + "]";
 }
@@ -248,21 +250,30 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
     out["reward_scale"] = {
         {"rescaled", a.scale.rescaled}, {"offset", value(a.scale.offset)}, {"range", value(a.scale.range)}};
     if (options.chunks) out["supported_chunks"] = a.supported_chunks;
-    out["weak_eps"] = value(a.olc.weak_eps);
-    out["weak_witness"] = {{"state", name(a.olc.weak_state)},
-                           {"h_prime", a.olc.per_state.at(a.olc.weak_state).weak_step}};
-    if (options.chunks) {
+    json not_evaluated = json::object();
+    for (const auto& [quantity, reason] : a.not_evaluated) not_evaluated[quantity] = reason;
+    out["not_evaluated"] = not_evaluated;
+    if (!a.has("olc")) {
+      out["weak_eps"] = nullptr;
+      out["strong_eps"] = nullptr;
+    } else {
+      out["weak_eps"] = value(a.olc.weak_eps);
+      out["weak_witness"] = {{"state", name(a.olc.weak_state)},
+                             {"h_prime", a.olc.per_state.at(a.olc.weak_state).weak_step}};
+    }
+    if (a.has("olc") && options.chunks) {
       const auto& w = a.olc.per_state.at(a.olc.strong_state);
       out["strong_eps"] = value(a.olc.strong_eps);
       out["strong_witness"] = {{"state", name(a.olc.strong_state)}, {"h_prime", w.strong_step}};
       if (!w.strong_chunk.empty()) out["strong_witness"]["chunk"] = chunk_json(w.strong_chunk);
-    } else {
+    } else if (a.has("olc")) {
       out["strong_eps"] = nullptr;
     }
     out["data_star"] = {{"source", a.data_star.source},
                         {"optimal", truth_key(a.data_star_optimal.optimal)},
-                        {"weak_eps", value(a.olc_star.weak_eps)}};
-    if (options.chunks) out["data_star"]["strong_eps"] = value(a.olc_star.strong_eps);
+                        {"weak_eps", a.has("olc_star") ? value(a.olc_star.weak_eps) : json(nullptr)}};
+    if (options.chunks)
+      out["data_star"]["strong_eps"] = a.has("olc_star") ? value(a.olc_star.strong_eps) : json(nullptr);
     if (!a.data_star_optimal.witness.empty()) out["data_star"]["optimality_witness"] = a.data_star_optimal.witness;
     out["data_obeys_dynamics"] = {{"empirical", a.dynamics.empirical}, {"tv", value(a.dynamics.tv)}};
     // The data's other properties (where they apply).
@@ -311,7 +322,7 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
         }
         entry["V_plus_ac"] = interval(a.v_plus_ac, s);
         entry["V_bullet"] = interval(a.v_bullet, s);
-        entry["V_star_ac"] = value(a.v_star_ac.V[static_cast<std::size_t>(s)]);
+        entry["V_star_ac"] = a.v_star_ac.V.empty() ? json(nullptr) : value(a.v_star_ac.V[static_cast<std::size_t>(s)]);
       }
       if (auto it = a.nstep.V.find(s); it != a.nstep.V.end()) entry["Vhat_plus_n"] = value(it->second);
       entry["V_plus_n"] = interval(a.v_plus_n, s);
@@ -351,10 +362,18 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
   if (a.scale.rescaled)
     text << "  rewards lie outside [0, 1]: each bound is applied to r' = (r - " << show(a.scale.offset) << ") / "
          << show(a.scale.range) << " and scaled back by " << show(a.scale.range) << "\n";
+  if (!a.not_evaluated.empty()) {
+    text << "  not evaluated (undefined on this instance; the rest is computed):\n";
+    for (const auto& [quantity, reason] : a.not_evaluated) text << "    " << quantity << ": " << reason << "\n";
+  }
   text << "\nOpen-loop consistency (def:olc)\n";
-  text << "  weak   eps_h = " << show(a.olc.weak_eps) << "   attained at s_t = " << name(a.olc.weak_state)
-       << ", h' = " << a.olc.per_state.at(a.olc.weak_state).weak_step << "\n";
-  if (options.chunks) {
+  if (!a.has("olc"))
+    text << "  not evaluated: " << a.not_evaluated.at("olc") << "\n";
+  else
+    text << "  weak   eps_h = " << show(a.olc.weak_eps) << "   attained at s_t = " << name(a.olc.weak_state)
+         << ", h' = " << a.olc.per_state.at(a.olc.weak_state).weak_step << "\n";
+  if (!a.has("olc")) {
+  } else if (options.chunks) {
     const auto& w = a.olc.per_state.at(a.olc.strong_state);
     text << "  strong eps_h = " << show(a.olc.strong_eps) << "   attained at s_t = " << name(a.olc.strong_state)
          << ", h' = " << w.strong_step;
@@ -372,8 +391,8 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
                : std::string(a.data_star_optimal.optimal == Truth::no ? "NOT collected by an optimal policy: "
                                                                       : "optimal within rounding only: ") +
                      a.data_star_optimal.witness)
-       << "; weak eps_h = " << show(a.olc_star.weak_eps);
-  if (options.chunks) text << ", strong eps_h = " << show(a.olc_star.strong_eps);
+       << "; weak eps_h = " << (a.has("olc_star") ? show(a.olc_star.weak_eps) : std::string("not evaluated"));
+  if (options.chunks && a.has("olc_star")) text << ", strong eps_h = " << show(a.olc_star.strong_eps);
   // Every state when there are few; else the support (--json has them all).
   std::vector<int> shown;
   for (int s = 0; s < mdp.num_states(); ++s)
@@ -409,7 +428,9 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
             text << "      V+_ac if " << name(s) << " plays " << chunk_text(chunk) << ": " << show_range(range) << "\n";
       }
       text << "    V+_ac = " << show_interval(a.v_plus_ac, s) << "   V-bullet = " << show_interval(a.v_bullet, s)
-           << "   V*_ac = " << show(a.v_star_ac.V[static_cast<std::size_t>(s)]) << "\n";
+           << "   V*_ac = "
+           << (a.v_star_ac.V.empty() ? std::string("not evaluated") : show(a.v_star_ac.V[static_cast<std::size_t>(s)]))
+           << "\n";
     }
     text << "    ";
     if (auto it = a.nstep.V.find(s); it != a.nstep.V.end()) text << "Vhat+_n = " << show(it->second) << "   ";
@@ -491,6 +512,13 @@ int main(int argc, char** argv) {
     std::cerr << "olc_check: " << options.file << ": " << e.path << ": " << e.what() << "\n";
     return exit_bad_input;
   } catch (const ChunkLimitError& e) {
+    std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";
+    return exit_bad_input;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "olc_check: " << options.file << ": out of memory; try a smaller --max-chunks, --no-chunks or "
+              << "--scalar double\n";
+    return exit_bad_input;
+  } catch (const std::exception& e) {  // a limit or a non-convergence: one line, never a crash
     std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";
     return exit_bad_input;
   }

@@ -130,24 +130,29 @@ const ActionDistribution<S>& policy_at(const Mdp<S>& mdp, const Component<S>& c,
   return row;
 }
 
+// Executing a component's actions blind reaches a state where the action is
+// unavailable. For P°_D this makes the open-loop distribution undefined (a
+// quantity, not an input error); for an open-loop component's own data it
+// makes the data impossible under T (an input error).
 template <class S>
 [[noreturn]] void throw_blind_unavailable(const Mdp<S>& mdp, const Component<S>& c, int start, int k, int state,
-                                          int action) {
-  throw InputError(c.json_path, "executing component '" + c.name + "''s actions open-loop from '" +
-                                    mdp.state_names[static_cast<std::size_t>(start)] + "' reaches state '" +
-                                    mdp.state_names[static_cast<std::size_t>(state)] + "' at step " +
-                                    std::to_string(k) + ", where its action '" +
-                                    mdp.action_names[static_cast<std::size_t>(action)] +
-                                    "' is unavailable: the open-loop distribution is undefined");
+                                          int action, bool the_data_itself = false) {
+  const std::string what = "executing component '" + c.name + "''s actions open-loop from '" +
+                           mdp.state_names[static_cast<std::size_t>(start)] + "' reaches state '" +
+                           mdp.state_names[static_cast<std::size_t>(state)] + "' at step " + std::to_string(k) +
+                           ", where its action '" + mdp.action_names[static_cast<std::size_t>(action)] +
+                           "' is unavailable";
+  if (the_data_itself) throw InputError(c.json_path, what + ": the data is impossible under T");
+  throw UndefinedQuantity(c.json_path + ": " + what + ": the open-loop distribution P°_D is undefined");
 }
 
 // One step of T from a state distribution under a fixed action.
 template <class S>
 StateDistribution<S> step_blind(const Mdp<S>& mdp, const StateDistribution<S>& d, int action, const Component<S>& c,
-                                int start, int k) {
+                                int start, int k, bool the_data_itself = false) {
   StateDistribution<S> next;
   for (const auto& [x, p] : d) {
-    if (!mdp.available(x, action)) throw_blind_unavailable(mdp, c, start, k, x, action);
+    if (!mdp.available(x, action)) throw_blind_unavailable(mdp, c, start, k, x, action, the_data_itself);
     for (const auto& t : mdp.next(x, action)) add_to(next, t.next, p * t.probability);
   }
   return next;
@@ -204,7 +209,7 @@ SegmentMarginals<S> component_marginals(const Mdp<S>& mdp, const Component<S>& c
             for (int k = 0; k < length; ++k) {
               int a = chunk.actions[static_cast<std::size_t>(k)];
               for (const auto& [x, p] : d) add_to(m.state_action[static_cast<std::size_t>(k)], std::pair{x, a}, p);
-              d = detail::step_blind(mdp, d, a, c, start, k);
+              d = detail::step_blind(mdp, d, a, c, start, k, true);
               for (const auto& [x, p] : d) add_to(m.state[static_cast<std::size_t>(k) + 1], x, p);
             }
           }

@@ -92,8 +92,8 @@ class Reader {
   Instance<Rational> read(const json& root) {
     expect_object(root, "$");
     allowed_keys(root, "",
-                 {"format", "name", "description", "gamma", "h", "n", "states", "actions", "transitions", "rewards",
-                  "data", "data_star"});
+                 {"format", "name", "description", "gamma", "h", "n", "states", "actions", "terminal", "transitions",
+                  "rewards", "data", "data_star"});
     if (root.contains("format") && root["format"] != "olc-mdp/1")
       throw InputError("format", "unknown format " + root["format"].dump() + "; this version reads \"olc-mdp/1\"");
     Instance<Rational> instance;
@@ -112,6 +112,7 @@ class Reader {
     if (instance.n < 1)
       throw InputError("n", "the n-step length n must be at least 1, got " + std::to_string(instance.n));
     length_ = instance.segment_length();
+    if (root.contains("terminal")) read_terminal(root["terminal"], mdp);
     read_transitions(required(root, "transitions", ""), mdp);
     if (root.contains("rewards")) read_rewards(root["rewards"], mdp);
     mdp_ = &mdp;
@@ -246,13 +247,33 @@ class Reader {
     return out;
   }
 
+  // "terminal": [state, ...]: absorbing with reward 0 under every action.
+  void read_terminal(const json& j, Mdp<Rational>& mdp) {
+    expect_array(j, "terminal");
+    mdp.terminal.assign(mdp.state_names.size(), 0);
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const std::string path = at("terminal", i);
+      if (!j[i].is_string()) throw InputError(path, "must be a state name");
+      const int x = state(j[i].get<std::string>(), path);
+      if (mdp.terminal[static_cast<std::size_t>(x)])
+        throw InputError(path, "state " + in_quotes(j[i].get<std::string>()) + " is listed twice");
+      mdp.terminal[static_cast<std::size_t>(x)] = 1;
+    }
+  }
+
   void read_transitions(const json& j, Mdp<Rational>& mdp) {
     expect_object(j, "transitions");
     mdp.transitions.assign(mdp.state_names.size() * mdp.action_names.size(), {});
     mdp.rewards.assign(mdp.transitions.size(), Rational(0));
+    for (int x = 0; x < mdp.num_states(); ++x)
+      if (mdp.is_terminal(x))
+        for (int u = 0; u < mdp.num_actions(); ++u) mdp.transitions[mdp.index(x, u)].push_back({x, Rational(1)});
     for (auto s = j.begin(); s != j.end(); ++s) {
       std::string sp = join("transitions", s.key());
       int x = state(s.key(), sp);
+      if (mdp.is_terminal(x))
+        throw InputError(sp, "state " + in_quotes(s.key()) +
+                                 " is terminal: it takes no transitions (it is absorbing with reward 0)");
       expect_object(s.value(), sp);
       for (auto a = s.value().begin(); a != s.value().end(); ++a) {
         std::string ap = join(sp, a.key());
@@ -278,6 +299,7 @@ class Reader {
     for (auto s = j.begin(); s != j.end(); ++s) {
       std::string sp = join("rewards", s.key());
       int x = state(s.key(), sp);
+      if (mdp.is_terminal(x)) throw InputError(sp, "state " + in_quotes(s.key()) + " is terminal: its reward is 0");
       expect_object(s.value(), sp);
       for (auto a = s.value().begin(); a != s.value().end(); ++a) {
         std::string ap = join(sp, a.key());
@@ -629,8 +651,13 @@ std::string write_instance_json(const Instance<Rational>& instance) {
   out["n"] = instance.n;
   out["states"] = mdp.state_names;
   out["actions"] = mdp.action_names;
+  ojson terminal = ojson::array();
+  for (int s = 0; s < mdp.num_states(); ++s)
+    if (mdp.is_terminal(s)) terminal.push_back(mdp.state_names[static_cast<std::size_t>(s)]);
+  if (!terminal.empty()) out["terminal"] = terminal;
   ojson transitions = ojson::object(), rewards = ojson::object();
   for (int s = 0; s < mdp.num_states(); ++s) {
+    if (mdp.is_terminal(s)) continue;
     ojson row = ojson::object(), reward_row = ojson::object();
     for (int a = 0; a < mdp.num_actions(); ++a) {
       if (!mdp.available(s, a)) continue;

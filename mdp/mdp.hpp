@@ -17,6 +17,14 @@ struct InputError : std::runtime_error {
   InputError(std::string where, const std::string& message) : std::runtime_error(message), path(std::move(where)) {}
 };
 
+// A quantity that does not exist on this instance although the input is
+// well formed (P°_D of a chunk that plays an unavailable action blind, an
+// n-step fixed point whose s_{t+n} leaves the data, ...): the analysis reports
+// it, and the results that need it, as not evaluated (docs/input-format.md).
+struct UndefinedQuantity : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 template <class S>
 using StateDistribution = std::map<int, S>;
 
@@ -33,6 +41,11 @@ struct Mdp {
   std::vector<std::vector<Transition<S>>> transitions;
   std::vector<S> rewards;
   S gamma;
+  // Terminal states (docs/input-format.md): absorbing with reward 0 under
+  // every action, and covered by definition (their value is 0 whatever the
+  // data says). Empty: none.
+  std::vector<char> terminal;
+  bool is_terminal(int state) const { return !terminal.empty() && terminal[static_cast<std::size_t>(state)] != 0; }
 
   int num_states() const { return static_cast<int>(state_names.size()); }
   int num_actions() const { return static_cast<int>(action_names.size()); }
@@ -87,6 +100,7 @@ Mdp<To> convert_mdp(const Mdp<From>& in, Convert convert) {
   out.state_names = in.state_names;
   out.action_names = in.action_names;
   out.gamma = convert(in.gamma);
+  out.terminal = in.terminal;
   out.rewards.reserve(in.rewards.size());
   for (const auto& r : in.rewards) out.rewards.push_back(convert(r));
   out.transitions.resize(in.transitions.size());

@@ -9,7 +9,8 @@
 namespace olc {
 
 // The theory needs every s_{t+h} the data reaches to be a start state again
-// (so that V-hat(s_{t+h}) is defined): throws naming the states that are not.
+// (so that V-hat(s_{t+h}) is defined), or terminal (its value is 0): throws
+// naming the states that are neither.
 // Computing P_D(s_{t+h} | s_t) also surfaces a policy silent at a reached state.
 template <class S>
 void check_support_closed(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
@@ -21,7 +22,7 @@ void check_support_closed(const Mdp<S>& mdp, const DataDistribution<S>& data, in
   });
   for (std::size_t i = 0; i < support.size(); ++i)
     for (const auto& [x, q] : reached[i])
-      if (q != S(0) && !starts.count(x)) outside.emplace(x, support[i]);
+      if (q != S(0) && !starts.count(x) && !mdp.is_terminal(x)) outside.emplace(x, support[i]);
   if (outside.empty()) return;
   std::string list;
   for (const auto& [x, s] : outside)
@@ -29,7 +30,8 @@ void check_support_closed(const Mdp<S>& mdp, const DataDistribution<S>& data, in
             mdp.state_names[static_cast<std::size_t>(s)] + "')";
   throw InputError(data.json_path, "the data support is not closed: s_{t+h} = " + list +
                                        " is never a start state s_t of the data; the theory needs P_D(s_{t+h}) "
-                                       "inside supp(P_D(s_t)). Add data starting there");
+                                       "inside supp(P_D(s_t)). Add data starting there, or list the state in "
+                                       "\"terminal\" if it ends episodes");
 }
 
 }  // namespace olc

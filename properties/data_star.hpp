@@ -158,7 +158,7 @@ std::optional<int> star_coverage_gap(const Mdp<S>& mdp, const DataDistribution<S
   while (!queue.empty()) {
     int s = queue.front();
     queue.pop_front();
-    if (!star_starts.count(s)) return s;
+    if (!star_starts.count(s) && !mdp.is_terminal(s)) return s;
     std::vector<int> next;
     auto it = bullet.find(s);
     for (int a = 0; a < mdp.num_actions(); ++a) {

@@ -151,7 +151,32 @@ struct Analysis {
   OpenLoopMix<S> open_loop_mix;             // alpha of Open-loop Data Mix
   OlcResult<S> olc_open_loop;               // D°'s OLC
   std::vector<ResultRow<S>> theorems;
+  // Quantities that do not exist on this instance, with the reason (keys:
+  // "olc", "Vhat_ac", "V_ac", "olc_star", "V~_ac", "Vhat+_n", "V+_n",
+  // "Vhat+_ac", "V+_ac", "V-bullet", "V*_ac", "theta_G", "open_loop_mix", "chunk_support").
+  std::map<std::string, std::string> not_evaluated;
+  bool has(const std::string& quantity) const { return !not_evaluated.count(quantity); }
+  // The first of `quantities` that is missing, with its reason.
+  std::optional<std::string> missing(std::initializer_list<const char*> quantities) const {
+    for (const char* q : quantities)
+      if (auto it = not_evaluated.find(q); it != not_evaluated.end()) return std::string(q) + ": " + it->second;
+    return std::nullopt;
+  }
 };
+
+// Runs one stage of the analysis; a quantity that does not exist on this
+// instance (UndefinedQuantity) is recorded as not evaluated, with the reason,
+// and the rest of the analysis goes on.
+template <class S, class Stage>
+bool attempt(Analysis<S>& a, const char* quantity, Stage stage) {
+  try {
+    stage();
+    return true;
+  } catch (const UndefinedQuantity& e) {
+    a.not_evaluated.emplace(quantity, e.what());
+    return false;
+  }
+}
 
 template <class S>
 Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& options = {}) {
@@ -164,52 +189,71 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   a.support = support_states(instance.data);
   if (options.chunks) a.supported_chunks = check_chunk_limit(mdp, instance.data, h, options.max_chunks);
   a.errors = error_model(instance, a.supported_chunks);
-  a.olc = open_loop_consistency(mdp, instance.data, h, {options.chunks, options.max_chunks});
+  // The chunk searches' node budget, saturating: 50 prefixes per supported chunk.
+  const std::uint64_t max_nodes = options.max_chunks > UINT64_MAX / 50 ? UINT64_MAX : options.max_chunks * 50;
+  attempt(a, "olc", [&] {
+    a.olc = open_loop_consistency(mdp, instance.data, h, {options.chunks, options.max_chunks});
+  });
   a.optimal = optimal_values(mdp);
-  a.vhat_ac = behaviour_chunk_value(mdp, instance.data, h, &a.vhat_ac_error);
-  a.v_ac = cloned_chunk_policy_value(mdp, instance.data, h);
+  attempt(a, "Vhat_ac", [&] { a.vhat_ac = behaviour_chunk_value(mdp, instance.data, h, &a.vhat_ac_error); });
+  attempt(a, "V_ac", [&] { a.v_ac = cloned_chunk_policy_value(mdp, instance.data, h, max_nodes, "V_ac"); });
   a.dynamics = data_dynamics(mdp, instance.data);
   a.data_star = resolve_data_star(instance, a.optimal);
   a.dynamics_star = data_dynamics(mdp, a.data_star.data);
-  check_support_closed(mdp, a.data_star.data, h);
+  // D* need not be closed: nothing computed from it is a fixed point over its
+  // own support (its OLC constants live on supp(P_D*(s_t)), V~_ac is a true
+  // value with chunk completions where D* says nothing).
   a.data_star_optimal = collected_optimally(mdp, a.data_star.data, instance.segment_length(), a.optimal);
   if (a.data_star_optimal.optimal == Truth::no) a.data_star_not_optimal = a.data_star_optimal.witness;
   a.state_support_gap = state_support_gap(mdp, instance.data, a.data_star.data);
-  a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.max_chunks});
-  a.v_tilde_ac = cloned_chunk_policy_value(mdp, a.data_star.data, h);
+  attempt(a, "olc_star", [&] {
+    a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.max_chunks});
+  });
+  attempt(a, "V~_ac", [&] { a.v_tilde_ac = cloned_chunk_policy_value(mdp, a.data_star.data, h, max_nodes, "V~_ac"); });
   a.flagged = flagged_optimal_components(instance.data);
   if (!a.flagged.components.empty())
     a.flagged_optimal = collected_optimally(mdp, a.flagged, instance.segment_length(), a.optimal);
   a.determinism = determinism(mdp);
   a.suboptimality = data_suboptimality(mdp, instance.data, n, a.optimal.V, a.optimal.Q);
-  a.nstep = nstep_fixed_point(mdp, instance.data, n);
-  a.v_plus_n = closed_loop_value(mdp, a.nstep.best);
+  if (attempt(a, "Vhat+_n", [&] { a.nstep = nstep_fixed_point(mdp, instance.data, n); }))
+    a.v_plus_n = closed_loop_value(mdp, a.nstep.best);
+  else
+    a.not_evaluated.emplace("V+_n", a.not_evaluated.at("Vhat+_n"));
   if (options.chunks) {
     a.have_chunks = true;
-    a.chunk_support_gap = chunk_support_gap(mdp, instance.data, a.data_star.data, h);
-    a.fixed_point = chunked_fixed_point(mdp, instance.data, h, options.max_chunks);
-    a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best);
-    int tie_breaks = 0;
-    for (const auto& [s, ties] : a.fixed_point.best) {
-      if (ties.size() < 2 || a.v_plus_ac.exact_at(s)) continue;  // one value whatever the tie-break
-      for (const auto& chunk : ties) {
-        if (++tie_breaks > options.max_tie_breaks) break;
-        auto choices = a.fixed_point.best;
-        choices[s] = {chunk};
-        auto value = chunk_policy_value(mdp, choices);
-        a.v_plus_ac_by_tie[s].push_back(
-            {chunk, {value.lo[static_cast<std::size_t>(s)], value.hi[static_cast<std::size_t>(s)]}});
-      }
+    attempt(a, "chunk_support",
+            [&] { a.chunk_support_gap = chunk_support_gap(mdp, instance.data, a.data_star.data, h); });
+    const bool fixed_point =
+        attempt(a, "Vhat+_ac", [&] { a.fixed_point = chunked_fixed_point(mdp, instance.data, h, options.max_chunks); });
+    if (fixed_point) {
+      attempt(a, "V+_ac", [&] {
+        a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best, h, max_nodes);
+        int tie_breaks = 0;
+        for (const auto& [s, ties] : a.fixed_point.best) {
+          if (ties.size() < 2 || a.v_plus_ac.exact_at(s)) continue;  // one value whatever the tie-break
+          for (const auto& chunk : ties) {
+            if (++tie_breaks > options.max_tie_breaks) break;
+            auto choices = a.fixed_point.best;
+            choices[s] = {chunk};
+            auto value = chunk_policy_value(mdp, choices, h, max_nodes);
+            a.v_plus_ac_by_tie[s].push_back(
+                {chunk, {value.lo[static_cast<std::size_t>(s)], value.hi[static_cast<std::size_t>(s)]}});
+          }
+        }
+      });
+      a.v_bullet = closed_loop_value(mdp, first_actions(a.fixed_point.best));
+    } else {
+      for (const char* q : {"V+_ac", "V-bullet"}) a.not_evaluated.emplace(q, a.not_evaluated.at("Vhat+_ac"));
     }
-    a.v_bullet = closed_loop_value(mdp, first_actions(a.fixed_point.best));
-    // The chunk search's node budget, saturating: 50 prefixes per supported chunk.
-    const std::uint64_t max_nodes = options.max_chunks > UINT64_MAX / 50 ? UINT64_MAX : options.max_chunks * 50;
-    a.v_star_ac = optimal_chunk_value(mdp, h, max_nodes);
+    attempt(a, "V*_ac", [&] { a.v_star_ac = optimal_chunk_value(mdp, h, max_nodes); });
     a.local_variability = local_variability(mdp, instance.data, h, a.optimal.V);
-    a.global_variability = global_variability(mdp, instance.data, h, a.optimal.V, options.max_chunks);
-    a.open_loop_mix = open_loop_mix(mdp, instance.data, h);
-    if (a.open_loop_mix.decomposable)
-      a.olc_open_loop = open_loop_consistency(mdp, a.open_loop_mix.open_loop, h, {true, options.max_chunks});
+    attempt(a, "theta_G",
+            [&] { a.global_variability = global_variability(mdp, instance.data, h, a.optimal.V, options.max_chunks); });
+    attempt(a, "open_loop_mix", [&] {
+      a.open_loop_mix = open_loop_mix(mdp, instance.data, h);
+      if (a.open_loop_mix.decomposable)
+        a.olc_open_loop = open_loop_consistency(mdp, a.open_loop_mix.open_loop, h, {true, options.max_chunks});
+    });
   }
   a.shortcuts = stochastic_shortcuts(mdp, h, a.optimal.V, true);
   return a;

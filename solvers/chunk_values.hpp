@@ -40,11 +40,11 @@ template <class S>
 void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& data, const std::map<int, S>& starts, int from,
                     const StateDistribution<S>& reached, int length, const char* what) {
   for (const auto& [x, p] : reached)
-    if (p != S(0) && !starts.count(x))
-      throw InputError(data.json_path, std::string(what) + ": the data reaches s_{t+" + std::to_string(length) +
-                                           "} = '" + mdp.state_names[static_cast<std::size_t>(x)] + "' from '" +
-                                           mdp.state_names[static_cast<std::size_t>(from)] +
-                                           "', which is never a start state of the data");
+    if (p != S(0) && !starts.count(x) && !mdp.is_terminal(x))
+      throw UndefinedQuantity(std::string(what) + ": the data reaches s_{t+" + std::to_string(length) + "} = '" +
+                              mdp.state_names[static_cast<std::size_t>(x)] + "' from '" +
+                              mdp.state_names[static_cast<std::size_t>(from)] +
+                              "', which is never a start state of the data");
 }
 
 template <class S>
@@ -80,7 +80,8 @@ std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution
 // thm:bcvbias: V_ac, the true value of s_t -> P_D(a_{t:t+h} | s_t) executed
 // open-loop in chunks: one chunk step is P°_D.
 template <class S>
-ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h) {
+ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
+                                           std::uint64_t max_nodes = 50000000, const char* what = "V_ac") {
   std::vector<std::vector<Option<S>>> covered(static_cast<std::size_t>(mdp.num_states()));
   const S gh = power(mdp.gamma, h);
   const auto support = support_states(data);
@@ -89,7 +90,7 @@ ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribu
     return Option<S>{detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])};
   });
   for (std::size_t i = 0; i < support.size(); ++i) covered[static_cast<std::size_t>(support[i])].push_back(options[i]);
-  return executed_value(mdp, covered);
+  return chunk_executed_value(mdp, h, covered, max_nodes, what);
 }
 
 template <class S>
@@ -183,113 +184,17 @@ struct OptimalChunkValues {
 };
 
 // corollary:vb: V*_ac, the best stationary policy over all A^h chunks executed
-// open-loop. Policy iteration; the improvement step searches the chunk prefix
-// tree with branch and bound: a prefix's value plus gamma^k times the
-// (h-k)-step closed-loop optimum with terminal V bounds every completion.
+// open-loop: the chunk-choice semi-MDP with every state free
+// (solvers/chunk_choice.hpp).
 template <class S>
 OptimalChunkValues<S> optimal_chunk_value(const Mdp<S>& mdp, int h, std::uint64_t max_nodes = 50000000) {
-  const int n = mdp.num_states();
+  std::vector<std::vector<Option<S>>> none(static_cast<std::size_t>(mdp.num_states()));
+  auto solution = solve_chunk_choice(mdp, h, none, true, max_nodes, "V*_ac");
   OptimalChunkValues<S> out;
-  std::vector<S> value(static_cast<std::size_t>(n), S(0));
-  std::vector<std::vector<int>> choice(static_cast<std::size_t>(n));
-  std::vector<Option<S>> chosen(static_cast<std::size_t>(n));
-  const S tolerance = improvement_tolerance<S>();
-
-  auto closed_loop_bounds = [&](const std::vector<S>& terminal) {
-    std::vector<std::vector<S>> U{terminal};  // U[j]: j steps to go
-    for (int j = 1; j <= h; ++j) {
-      std::vector<S> next(static_cast<std::size_t>(n));
-      for (int s = 0; s < n; ++s) {
-        bool first = true;
-        for (int a = 0; a < mdp.num_actions(); ++a) {
-          if (!mdp.available(s, a)) continue;
-          S q = mdp.reward(s, a);
-          for (const auto& t : mdp.next(s, a))
-            q += mdp.gamma * t.probability * U.back()[static_cast<std::size_t>(t.next)];
-          if (first || q > next[static_cast<std::size_t>(s)]) next[static_cast<std::size_t>(s)] = q, first = false;
-        }
-      }
-      U.push_back(std::move(next));
-    }
-    return U;
-  };
-
-  // Best chunk at s strictly above `incumbent` (nullopt if none).
-  auto search = [&](int s, const std::vector<std::vector<S>>& U, S incumbent, bool any) {
-    std::optional<std::vector<int>> found;
-    std::vector<int> prefix;
-    auto dfs = [&](auto& self, const std::map<int, S>& d, const S& reward, const S& discount) -> void {
-      if (++out.nodes > max_nodes)
-        throw ChunkLimitError("V*_ac: the chunk search visited more than " + std::to_string(max_nodes) +
-                              " prefixes; raise the limit (--max-chunks) or lower h");
-      int k = static_cast<int>(prefix.size());
-      if (k == h) {
-        S v = reward;
-        for (const auto& [x, p] : d) v += discount * p * value[static_cast<std::size_t>(x)];
-        if ((any && !found) || v > incumbent + tolerance) incumbent = v, found = prefix;
-        return;
-      }
-      S bound = reward;
-      for (const auto& [x, p] : d)
-        bound += discount * p * U[static_cast<std::size_t>(h - k)][static_cast<std::size_t>(x)];
-      if (!(any && !found) && bound <= incumbent + tolerance) return;
-      for (int a = 0; a < mdp.num_actions(); ++a) {
-        std::map<int, S> next;
-        S r = reward;
-        bool executable = true;
-        for (const auto& [x, p] : d) {
-          if (!mdp.available(x, a)) {
-            executable = false;
-            break;
-          }
-          r += discount * p * mdp.reward(x, a);
-          for (const auto& t : mdp.next(x, a)) next[t.next] += p * t.probability;
-        }
-        if (!executable) continue;
-        prefix.push_back(a);
-        self(self, next, r, discount * mdp.gamma);
-        prefix.pop_back();
-      }
-    };
-    dfs(dfs, {{s, S(1)}}, S(0), S(1));
-    return found;
-  };
-
-  {
-    auto U = closed_loop_bounds(value);
-    for (int s = 0; s < n; ++s) {
-      auto c = search(s, U, S(0), true);
-      if (!c)
-        throw InputError("transitions", "no action chunk of length " + std::to_string(h) +
-                                            " can be executed blind from '" +
-                                            mdp.state_names[static_cast<std::size_t>(s)] + "': V*_ac is undefined");
-      choice[static_cast<std::size_t>(s)] = *c;
-      chosen[static_cast<std::size_t>(s)] = *blind_rollout(mdp, s, *c);
-    }
-  }
-  for (;;) {
-    SemiMdp<S> model;
-    model.options.resize(static_cast<std::size_t>(n));
-    for (int s = 0; s < n; ++s) model.options[static_cast<std::size_t>(s)] = {chosen[static_cast<std::size_t>(s)]};
-    value = evaluate_choice(model, std::vector<int>(static_cast<std::size_t>(n), 0));
-    auto U = closed_loop_bounds(value);
-    bool changed = false;
-    for (int s = 0; s < n; ++s) {
-      S current = option_value(chosen[static_cast<std::size_t>(s)], value);
-      if (auto c = search(s, U, current, false)) {
-        choice[static_cast<std::size_t>(s)] = *c;
-        chosen[static_cast<std::size_t>(s)] = *blind_rollout(mdp, s, *c);
-        changed = true;
-      }
-    }
-    if (!changed) {
-      if constexpr (!is_exact<S>())
-        out.error_bound = certified_error(model, value, true) + tolerance / (S(1) - power(mdp.gamma, h));
-      break;
-    }
-  }
-  out.V = value;
-  out.best = choice;
+  out.V = std::move(solution.value);
+  out.best = std::move(solution.free_chunk);
+  out.nodes = solution.nodes;
+  out.error_bound = solution.error_bound;
   return out;
 }
 

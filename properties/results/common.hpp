@@ -121,4 +121,15 @@ S gap_error(const Analysis<S>& a, const ExecutedValue<S>& e) {
   return value_error(a, a.optimal.error_bound) + value_error(a, e.error_bound);
 }
 
+// A row whose result needs a quantity that does not exist on this instance:
+// not evaluated, with the reason. Returns true when that is the case.
+template <class S>
+bool needs_missing(ResultRow<S>& row, const Analysis<S>& a, std::initializer_list<const char*> quantities) {
+  auto missing = a.missing(quantities);
+  if (!missing) return false;
+  row.not_evaluated = "needs " + *missing;
+  finish_row(row);
+  return true;
+}
+
 }  // namespace olc::results

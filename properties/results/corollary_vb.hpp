@@ -23,13 +23,14 @@ CorollaryVbHypotheses<S> corollary_vb_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> corollary_vb(const Analysis<S>& a) {
-  const auto hypotheses = corollary_vb_hypotheses(a);
   const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "corollary:vb";
   row.statement =
       "V* - V*_ac <= V* - V~_ac <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D* optimal and weakly eps-OLC";
+  if (needs_missing(row, a, {"olc_star", "V~_ac"})) return row;
+  const auto hypotheses = corollary_vb_hypotheses(a);
   row.hypotheses = hypotheses.list();
   const Truth hold = all_hold(row.hypotheses);
   const auto star_support = support_states(a.data_star.data);
@@ -41,7 +42,7 @@ ResultRow<S> corollary_vb(const Analysis<S>& a) {
   if (!evaluate_check(bound, star_support, hold, gap_to_optimal(a, a.v_tilde_ac)))
     row.not_evaluated = "no state in scope";
   row.checks.push_back(bound);
-  if (a.have_chunks) {
+  if (a.have_chunks && a.has("V*_ac")) {
     Check<S> first;
     first.claim = "V* - V*_ac <= V* - V~_ac, i.e. V~_ac - V*_ac <= 0 (the first inequality)";
     first.actual_error = value_error(a, a.v_tilde_ac.error_bound) + value_error(a, a.v_star_ac.error_bound);

@@ -13,6 +13,7 @@ ResultRow<S> prop_comparetight(const Analysis<S>& a) {
   ResultRow<S> row;
   row.label = "prop:comparetight";
   row.statement = "V+_ac - V+_n = delta~_n / (1 - gamma) - sigma is attainable, with V* = V+_ac";
+  if (needs_missing(row, a, {"V+_ac", "V+_n"})) return row;
   row.informational = true;
   row.hypotheses = {constant_hypothesis<S>("D delta~_n-optimal (def:suboptdata-complete)", a.suboptimality.delta_tilde,
                                            a.errors.value_constant(value_error(a, a.optimal.error_bound)))};

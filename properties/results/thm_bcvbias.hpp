@@ -20,12 +20,13 @@ ThmBcvbiasHypotheses<S> thm_bcvbias_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_bcvbias(const Analysis<S>& a) {
-  const auto hypotheses = thm_bcvbias_hypotheses(a);
   const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "thm:bcvbias";
   row.statement = "|V_ac - Vhat_ac| <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D weakly eps-OLC";
+  if (needs_missing(row, a, {"olc", "Vhat_ac", "V_ac"})) return row;
+  const auto hypotheses = thm_bcvbias_hypotheses(a);
   row.hypotheses = hypotheses.list();
   Check<S> check;
   check.claim = "|V_ac - Vhat_ac| <= bound on supp(P_D(s_t))";

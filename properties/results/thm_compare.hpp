@@ -34,7 +34,6 @@ ThmCompareHypotheses<S> thm_compare_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_compare(const Analysis<S>& a) {
-  const auto hypotheses = thm_compare_hypotheses(a);
   const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h, n = a.instance->n;
   ResultRow<S> row;
@@ -42,6 +41,8 @@ ResultRow<S> thm_compare(const Analysis<S>& a) {
   row.statement =
       "V+_ac - Vhat+_n >= delta_n / (1 - gamma^n) - (bound of thm:suboptact) (corrected: with thm:suboptact's "
       "hypotheses, see reports/errata.md)";
+  if (needs_missing(row, a, {"olc", "olc_star", "V+_ac", "Vhat+_n", "chunk_support"})) return row;
+  const auto hypotheses = thm_compare_hypotheses(a);
   row.corrected = true;
   row.hypotheses = hypotheses.list();
   Check<S> check;

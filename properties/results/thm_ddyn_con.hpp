@@ -25,11 +25,12 @@ ThmDdynConHypotheses<S> thm_ddyn_con_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_ddyn_con(const Analysis<S>& a) {
-  const auto hypotheses = thm_ddyn_con_hypotheses(a);
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "thm:ddyn-con";
   row.statement = "eps-deterministic T: D weakly eps_h-OLC for eps_h >= 3 (1 - (1-eps)^(h-1))";
+  if (needs_missing(row, a, {"olc"})) return row;
+  const auto hypotheses = thm_ddyn_con_hypotheses(a);
   row.hypotheses = hypotheses.list();
   Check<S> check;
   check.claim = "the weak eps_h of D <= bound";

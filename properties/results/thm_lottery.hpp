@@ -13,6 +13,7 @@ ResultRow<S> thm_lottery(const Analysis<S>& a) {
   ResultRow<S> row;
   row.label = "thm:lottery";
   row.statement = "weak OLC alone: V* - V+_ac = V*_ac - V+_ac = gamma c / (1 - gamma) is attainable, c < 1/2";
+  if (needs_missing(row, a, {"olc", "V+_ac", "V*_ac", "chunk_support"})) return row;
   row.informational = true;
   row.hypotheses = {olc_constant("D", false, a.olc, a), chunk_support(a)};
   Check<S> check;

@@ -43,7 +43,6 @@ ThmOptvarHypotheses<S> thm_optvar_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_optvar(const Analysis<S>& a) {
-  const auto hypotheses = thm_optvar_hypotheses(a);
   const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
@@ -51,6 +50,8 @@ ResultRow<S> thm_optvar(const Analysis<S>& a) {
   row.statement =
       "V* - V-bullet <= (thL + thG)/((1-gamma)(1-gamma^h)) (corrected; as printed, "
       "thL/(1-gamma) + (thG + gamma^h min(thL, thG))/((1-gamma)(1-gamma^h)), it is false)";
+  if (needs_missing(row, a, {"Vhat+_ac", "V-bullet", "theta_G"})) return row;
+  const auto hypotheses = thm_optvar_hypotheses(a);
   row.corrected = true;
   row.hypotheses = hypotheses.list();
   const S theta_l = in_units(a, a.local_variability.theta), theta_g = in_units(a, a.global_variability.theta);

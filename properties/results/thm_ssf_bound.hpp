@@ -65,12 +65,13 @@ ThmSsfBoundHypotheses<S> thm_ssf_bound_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_ssf_bound(const Analysis<S>& a) {
-  const auto hypotheses = thm_ssf_bound_hypotheses(a);
   const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "thm:ssf-bound";
   row.statement = "V* - V-bullet <= alpha/((1-gamma)^2 (1-gamma^h (1-alpha))) + theta gamma^h/((1-gamma)(1-gamma^h))";
+  if (needs_missing(row, a, {"open_loop_mix", "Vhat+_ac", "V-bullet"})) return row;
+  const auto hypotheses = thm_ssf_bound_hypotheses(a);
   row.hypotheses = hypotheses.list();
   Check<S> check;
   check.claim = "V* - V-bullet <= bound on supp(P_D*(s_t))";

@@ -43,12 +43,13 @@ void set_eps_bound(Check<S>& check, const Analysis<S>& a, const ThmSuboptactHypo
 
 template <class S>
 ResultRow<S> thm_suboptact(const Analysis<S>& a) {
-  const auto hypotheses = thm_suboptact_hypotheses(a);
   const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "thm:suboptact";
   row.statement = "V* - V+_ac <= eps gamma/(1-gamma) [2/(1-(1-2eps)gamma^h) + 1/(1-(1-eps)gamma^h)]";
+  if (needs_missing(row, a, {"olc", "olc_star", "Vhat+_ac", "V+_ac", "chunk_support"})) return row;
+  const auto hypotheses = thm_suboptact_hypotheses(a);
   row.hypotheses = hypotheses.list();
   Check<S> check;
   check.claim = "V* - V+_ac <= bound on supp(P_D*(s_t))";

@@ -34,7 +34,6 @@ ThmSuboptdqcHypotheses<S> thm_suboptdqc_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_suboptdqc(const Analysis<S>& a) {
-  const auto hypotheses = thm_suboptdqc_hypotheses(a);
   const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
@@ -42,6 +41,8 @@ ResultRow<S> thm_suboptdqc(const Analysis<S>& a) {
   row.statement =
       "V* - V-bullet <= (bound of thm:suboptact) / (1 - gamma) (corrected: closed-loop execution must stay in "
       "supp(P_D*(s_t)), see reports/errata.md)";
+  if (needs_missing(row, a, {"olc", "olc_star", "Vhat+_ac", "V-bullet", "chunk_support"})) return row;
+  const auto hypotheses = thm_suboptdqc_hypotheses(a);
   row.corrected = true;
   row.hypotheses = hypotheses.list();
   Check<S> check;

@@ -8,6 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "constructions/thm_lottery.hpp"
+#include "mdp/json_io.hpp"
+#include "properties/bounds.hpp"
 #include "support/instances.hpp"
 
 namespace {
@@ -165,13 +168,24 @@ TEST(OlcCheckErrors, SupportNotClosed) {
                   "data", "'C' (reached from 'B')");
 }
 
-TEST(OlcCheckErrors, OpenLoopExecutionHitsAnUnavailableAction) {
+// Not an input error but an undefined quantity: P°_D does not exist, so the
+// OLC constants and V_ac (and every result needing them) are not evaluated,
+// and the rest is computed.
+TEST(OlcCheckNotEvaluated, OpenLoopExecutionHitsAnUnavailableAction) {
   // The data plays b only at t, but executed blind from s it may play b at u.
   std::string text = R"({"gamma": 0.5, "h": 2, "states": ["s", "t", "u"], "actions": ["a", "b"],
     "transitions": {"s": {"a": {"t": 0.5, "u": 0.5}}, "t": {"a": {"s": 1}, "b": {"s": 1}}, "u": {"a": {"s": 1}}},
     "data": {"components": [{"weight": 1, "start": {"s": 1},
              "policy": {"s": {"a": 1}, "t": {"b": 1}, "u": {"a": 1}}}]}})";
-  expect_rejected(text, "data.components[0]", "action 'b' is unavailable");
+  auto run = run_on_text(text, "--json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto report = nlohmann::json::parse(run.out);
+  ASSERT_TRUE(report["not_evaluated"].contains("olc"));
+  EXPECT_NE(report["not_evaluated"]["olc"].get<std::string>().find("action 'b' is unavailable"), std::string::npos);
+  EXPECT_TRUE(report["weak_eps"].is_null());
+  EXPECT_EQ(report["theorems"]["thm:bcvbias"]["verdict"], "not_evaluated");
+  EXPECT_EQ(report["per_state"]["s"]["V_star"], "0");  // what does exist is computed
+  EXPECT_TRUE(report["per_state"]["s"].contains("Vhat_ac"));
 }
 
 TEST(OlcCheckErrors, ChunkLimitNamesTheOption) {
@@ -283,4 +297,45 @@ TEST(OlcCheckJson, DeltaNAtNEqualsOne) {
   EXPECT_EQ(report["n"], 1);
   EXPECT_EQ(report["delta_n"], "-3/8");
   EXPECT_EQ(report["delta_tilde_n"], "0");
+}
+
+// D* need not be closed: the lottery construction with D* = pi* started at A
+// alone (its chunk from A ends at E, which D* never starts from) is analysed,
+// and thm:lottery's gap gamma c / (1 - gamma) is still attained at A.
+TEST(OlcCheckNotEvaluated, DStarNeedNotBeClosed) {
+  const olc::Rational gamma(9, 10), eps(1, 4), c(1, 4);
+  auto instance = olc::constructions::thm_lottery<olc::Rational>({2, true}, gamma, eps, c);
+  auto& start = instance.data_star->components[0].start;
+  start.clear();
+  start[0] = 1;  // A
+  auto run = run_on_text(olc::write_instance_json(instance), "--json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto report = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(report["not_evaluated"].empty()) << report["not_evaluated"];
+  auto lottery = report["theorems"]["thm:lottery"];
+  EXPECT_EQ(lottery["witness_state"], "A");
+  EXPECT_EQ(lottery["actual"], olc::to_text(olc::bounds::lottery(gamma, c)));
+  for (const char* label : {"corollary:vb", "thm:suboptact", "thm:suboptdqc"})
+    EXPECT_NE(report["theorems"][label]["verdict"], "not_evaluated") << label;
+}
+
+// Terminal states end episodes: the bundled example's windows end in H or G,
+// which no data starts from; they are covered by definition (value 0).
+TEST(OlcCheckNotEvaluated, TerminalStatesCloseTheData) {
+  auto run = run_olc_check("--json " + std::string(OLC_SOURCE_DIR) + "/examples/terminal.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto report = nlohmann::json::parse(run.out);
+  for (const char* s : {"H", "G"}) {
+    EXPECT_EQ(report["per_state"][s]["V_star"], "0") << s;
+    EXPECT_EQ(report["per_state"][s]["V_ac"], "0") << s;
+  }
+  for (const auto& list : report["uncovered_states"])
+    for (const auto& s : list) EXPECT_TRUE(s != "H" && s != "G") << s;
+  // Without "terminal" the same file is rejected: the windows end where no data starts.
+  auto j = nlohmann::json::parse(slurp(std::string(OLC_SOURCE_DIR) + "/examples/terminal.json"));
+  j.erase("terminal");
+  for (const char* s : {"H", "G"}) j["transitions"][s] = {{"right", {{s, 1}}}, {"down", {{s, 1}}}};
+  auto rejected = run_on_text(j.dump());
+  EXPECT_EQ(rejected.exit_code, 2);
+  EXPECT_NE(rejected.err.find("\"terminal\""), std::string::npos) << rejected.err;
 }
