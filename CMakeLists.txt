@@ -24,6 +24,13 @@ target_compile_options(olc_kernel PUBLIC -Wall -Wextra)
 
 add_executable(olc_check cli/olc_check.cpp)
 target_link_libraries(olc_check PRIVATE olc_kernel CLI11::CLI11)
+
+# Importers (docs/importers.md): a library any tool can link, and olc_import.
+add_library(olc_importers mdp/import_common.cpp mdp/import_gymnasium.cpp mdp/import_mdptoolbox.cpp
+                          mdp/import_prism.cpp mdp/import_behaviour.cpp)
+target_link_libraries(olc_importers PUBLIC olc_kernel)
+add_executable(olc_import cli/olc_import.cpp)
+target_link_libraries(olc_import PRIVATE olc_importers CLI11::CLI11)
 add_subdirectory(reports)
 
 enable_testing()

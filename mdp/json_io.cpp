@@ -522,7 +522,7 @@ std::pair<int, int> line_and_column(const std::string& text, std::size_t byte) {
 
 }  // namespace
 
-Instance<Rational> read_instance_string(const std::string& text, const ReadOptions& options) {
+nlohmann::json parse_exact_json(const std::string& text) {
   ExactDomBuilder builder;
   bool ok = json::sax_parse(text, &builder);
   if (!ok) {
@@ -532,8 +532,12 @@ Instance<Rational> read_instance_string(const std::string& text, const ReadOptio
     throw InputError(
         "$", "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + message);
   }
+  return std::move(builder.root);
+}
+
+Instance<Rational> read_instance_string(const std::string& text, const ReadOptions& options) {
   Reader reader(options);
-  return reader.read(builder.root);
+  return reader.read(parse_exact_json(text));
 }
 
 Instance<Rational> read_instance(std::istream& in, const ReadOptions& options) {

@@ -2,11 +2,17 @@
 #pragma once
 
 #include <istream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "mdp/data.hpp"
 
 namespace olc {
+
+// Parses JSON keeping every non-integer number as its source text (a string),
+// so that 0.1 means exactly 1/10; duplicate keys are errors. Throws
+// InputError("$", "malformed JSON at line L, column C: ...").
+nlohmann::json parse_exact_json(const std::string& text);
 
 struct ReadOptions {
   // Probabilities must sum to 1 exactly in exact mode; the floating modes
