@@ -176,7 +176,7 @@ ImportedModel import_prism(const PrismFiles& files, const Rational& gamma, const
     std::map<std::string, int> count;
     for (const auto& [c, name] : list) ++count[name];
     for (auto& [c, name] : list)
-      if (count[name] > 1) name += "@" + std::to_string(c);
+      if (count[name] > 1) name.append("@").append(std::to_string(c));
     for (const auto& [c, name] : list)
       if (action_index.emplace(name, static_cast<int>(action_names.size())).second) action_names.push_back(name);
   }
@@ -333,9 +333,11 @@ std::string exact_number(const Rational& x) {
                    boost::multiprecision::denominator(x);
   bool negative = scaled < 0;
   std::string text = (negative ? mpz_int(-scaled) : scaled).str();
-  if (text.size() <= static_cast<std::size_t>(digits)) text = std::string(digits + 1 - text.size(), '0') + text;
-  text.insert(text.size() - static_cast<std::size_t>(digits), ".");
-  return (negative ? "-" : "") + text;
+  const auto places = static_cast<std::size_t>(digits);
+  if (text.size() <= places) text.insert(std::size_t{0}, places + 1 - text.size(), '0');
+  std::string out = negative ? "-" : "";
+  out.append(text, 0, text.size() - places).append(".").append(text, text.size() - places, places);
+  return out;
 }
 
 bool has_any(const std::string& s, const char* chars) { return s.find_first_of(chars) != std::string::npos; }

@@ -14,7 +14,7 @@ namespace olc {
 
 struct PrismFiles {
   NamedText tra;  // required
-  std::optional<NamedText> sta, lab, srew, trew;
+  std::optional<NamedText> sta{}, lab{}, srew{}, trew{};
 };
 
 ImportedModel import_prism(const PrismFiles& files, const Rational& gamma, const NumberRules& rules = {});
