@@ -1,5 +1,6 @@
 #include "mdp/import_prism.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -410,6 +411,9 @@ std::vector<std::string> write_prism_files(const PrismText& text, const std::str
   auto write = [&](const std::string& extension, const std::string& contents) {
     if (contents.empty()) return;
     std::string path = prefix + extension;
+    auto parent = std::filesystem::path(path).parent_path();
+    std::error_code ignored;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
     std::ofstream out(path, std::ios::binary);
     out << contents;
     if (!out) throw std::runtime_error("cannot write '" + path + "'");
