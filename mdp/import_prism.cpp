@@ -234,7 +234,10 @@ ImportedModel import_prism(const PrismFiles& files, const Rational& gamma, const
         auto eq = f.find('=');
         if (eq == std::string::npos || f.size() < eq + 3 || f[eq + 1] != '"' || f.back() != '"')
           throw InputError(at_field(lab.first, ll[0].number, k), "expected index=\"label\", got \"" + f + "\"");
-        if (f.substr(eq + 2, f.size() - eq - 3) == "init") init_index = std::stoi(f.substr(0, eq));
+        Line index = ll[0];  // the index part in place, so messages give its field
+        index.fields[k] = f.substr(0, eq);
+        if (f.substr(eq + 2, f.size() - eq - 3) == "init")
+          init_index = static_cast<int>(whole(lab, index, k, "label index"));
       }
       for (std::size_t i = 1; i < ll.size(); ++i) {
         Line l = ll[i];

@@ -487,6 +487,9 @@ TEST(Prism, BadFilesNameTheLine) {
   EXPECT_ERROR(import_prism({{"m.tra", "2 4\n0 1 1\n"}}, half), "m.tra: line 1", "Markov chain header");
   EXPECT_ERROR(import_prism({{"m.tra", "1 1 1\n0 0 0 1\n"}, {}, {}, {}, NamedText{"m.trew", "1 1 1\n0 0 1 5\n"}}, half),
                "m.trew: line 2, field 3", "out of range");
+  EXPECT_ERROR(
+      import_prism({{"m.tra", "1 1 1\n0 0 0 1\n"}, {}, NamedText{"m.lab", "x=\"init\"\n0: 0\n"}, {}, {}}, half),
+      "m.lab: line 1, field 1", "label index \"x\" is not a whole number");
   EXPECT_ERROR(import_prism({{"m.tra", "1 1 1\n0 0 0 1\n"}, {}, {}, NamedText{"m.srew", "0 5\n"}, {}}, half),
                "m.srew: line 1, field 1", "differs from the .tra");
 }
