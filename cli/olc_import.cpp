@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "olc_import: " << e.path << ": " << e.what() << "\n";
     return exit_bad_input;
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {  // a file that cannot be written
     std::cerr << "olc_import: " << e.what() << "\n";
     return exit_write_failed;
   }
