@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "mdp/json_io.hpp"
+#include "mdp/representable.hpp"
 #include "properties/analysis.hpp"
 
 namespace {
@@ -507,6 +508,7 @@ int main(int argc, char** argv) {
       Mpfr::default_precision(static_cast<unsigned>(options.digits));
       return report(convert_instance<Mpfr>(exact), options, recheck);
     }
+    require_double(exact);
     return report(convert_instance<double>(exact), options, recheck);
   } catch (const InputError& e) {
     std::cerr << "olc_check: " << options.file << ": " << e.path << ": " << e.what() << "\n";

@@ -339,3 +339,27 @@ TEST(OlcCheckNotEvaluated, TerminalStatesCloseTheData) {
   EXPECT_EQ(rejected.exit_code, 2);
   EXPECT_NE(rejected.err.find("\"terminal\""), std::string::npos) << rejected.err;
 }
+
+// Exact inputs a double cannot hold are input errors in double mode, naming
+// the path (never an inf or nan in the output); exact and MPFR runs accept them.
+TEST(OlcCheckErrors, ValuesADoubleCannotHold) {
+  const std::string big = "1" + std::string(310, '0');  // 1e310
+  auto huge_reward = one_state("\"1/2\"", "1", "\"" + big + "\"");
+  auto run = run_on_text(huge_reward, "--scalar double");
+  EXPECT_EQ(run.exit_code, 2) << run.out;
+  EXPECT_EQ(run.out, "");
+  EXPECT_NE(run.err.find("rewards.s.a: the value does not fit a double"), std::string::npos) << run.err;
+  EXPECT_EQ(run_on_text(huge_reward, "--scalar mpfr").exit_code, 0);
+  EXPECT_EQ(run_on_text(huge_reward).exit_code, 0);
+  // A positive probability of 10^-400 underflows to 0.
+  const std::string denominator = "1" + std::string(400, '0');
+  std::string nines(400, '9');
+  const std::string tiny = R"({"gamma": "1/2", "h": 1, "states": ["s", "t"], "actions": ["a"],
+      "transitions": {"s": {"a": {"s": "1/)" + denominator + R"(", "t": ")" + nines + "/" + denominator + R"("}},
+                      "t": {"a": {"s": 1}}},
+      "data": {"components": [{"weight": 1, "start": {"s": "1/2", "t": "1/2"}, "policy": {"s": {"a": 1}, "t": {"a": 1}}}]}})";
+  auto under = run_on_text(tiny, "--scalar double");
+  EXPECT_EQ(under.exit_code, 2);
+  EXPECT_NE(under.err.find("transitions.s.a.s: the value is non-zero but underflows to 0"), std::string::npos)
+      << under.err;
+}
