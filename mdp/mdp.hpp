@@ -8,13 +8,26 @@
 #include <utility>
 #include <vector>
 
+#include "mdp/text.hpp"
+
 namespace olc {
 
 // Bad input: `path` locates the problem in the user's JSON (e.g.
-// "data.components[1].policy.X2"), `what()` says what is wrong.
+// "data.components[1].policy.X2"), `what()` says what is wrong. Both are
+// kept to one bounded line whatever names the input holds.
 struct InputError : std::runtime_error {
   std::string path;
-  InputError(std::string where, const std::string& message) : std::runtime_error(message), path(std::move(where)) {}
+  InputError(const std::string& where, const std::string& message)
+      : std::runtime_error(shortened(message, 2000)), path(shortened(where, 500)) {}
+};
+
+// The input could not be read (a directory, no permission, a read error):
+// exit status 1, not 2, since the input itself may be fine. `file` names it;
+// `what()` says what failed. An InputError so that a caller not yet telling
+// the two apart still reports it as one line.
+struct IoError : InputError {
+  std::string file;
+  IoError(std::string name, const std::string& message) : InputError("$", message), file(std::move(name)) {}
 };
 
 template <class S>

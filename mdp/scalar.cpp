@@ -1,5 +1,6 @@
 #include "mdp/scalar.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 
@@ -40,7 +41,9 @@ std::optional<Rational> parse_decimal(const std::string& text) {
     if (i < text.size() && (text[i] == '-' || text[i] == '+')) exp_negative = text[i++] == '-';
     std::string digits;
     while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) digits += text[i++];
-    if (digits.empty() || digits.size() > 6) return std::nullopt;
+    if (digits.empty()) return std::nullopt;
+    digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size() - 1));  // "1e0000001" is 1e1
+    if (digits.size() > 6) return std::nullopt;
     exponent = std::stoll(digits) * (exp_negative ? -1 : 1);
   }
   if (i != text.size()) return std::nullopt;

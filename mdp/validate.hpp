@@ -5,6 +5,7 @@
 
 #include "mdp/distributions.hpp"
 #include "mdp/parallel.hpp"
+#include "mdp/text.hpp"
 
 namespace olc {
 
@@ -23,10 +24,17 @@ void check_support_closed(const Mdp<S>& mdp, const DataDistribution<S>& data, in
     for (const auto& [x, q] : reached[i])
       if (q != S(0) && !starts.count(x)) outside.emplace(x, support[i]);
   if (outside.empty()) return;
+  // A few examples, not all of them: the message stays one short line.
   std::string list;
-  for (const auto& [x, s] : outside)
-    list += (list.empty() ? "'" : ", '") + mdp.state_names[static_cast<std::size_t>(x)] + "' (reached from '" +
-            mdp.state_names[static_cast<std::size_t>(s)] + "')";
+  std::size_t shown = 0;
+  for (const auto& [x, s] : outside) {
+    if (shown++ == 5) {
+      list += " and " + std::to_string(outside.size() - 5) + " more";
+      break;
+    }
+    list += (list.empty() ? "" : ", ") + quoted_name(mdp.state_names[static_cast<std::size_t>(x)]) + " (reached from " +
+            quoted_name(mdp.state_names[static_cast<std::size_t>(s)]) + ")";
+  }
   throw InputError(data.json_path, "the data support is not closed: s_{t+h} = " + list +
                                        " is never a start state s_t of the data; the theory needs P_D(s_{t+h}) "
                                        "inside supp(P_D(s_t)). Add data starting there");
