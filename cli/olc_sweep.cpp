@@ -7,12 +7,18 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <charconv>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <new>
 
+#include "mdp/json_io.hpp"
+#include "mdp/out_of_memory.hpp"
+#include "mdp/text.hpp"
 #include "reports/index.hpp"
 #include "reports/plot.hpp"
 #include "reports/sweep.hpp"
@@ -41,44 +47,73 @@ struct Usage : std::runtime_error {
 
 // Writes a whole string with write(2): each row is one call, so the file
 // holds whole rows only, whenever the program stops.
-void write_all(int fd, const std::string& text) {
+void write_all(int fd, const std::string& text, const std::string& name) {
   std::size_t done = 0;
   while (done < text.size()) {
     ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("write failed: ") + std::strerror(errno));
+      throw IoError(name, "cannot write " + name + ": " + std::strerror(errno));
     }
     done += static_cast<std::size_t>(n);
   }
 }
 
-std::pair<int, int> parse_range(const std::string& text, const std::string& option) {
+void close_checked(int fd, const std::string& name) {
+  if (::close(fd) != 0) throw IoError(name, "cannot write " + name + ": " + std::strerror(errno));
+}
+
+// A whole number in [0, max], decimal digits only: no sign, no wrap-around.
+std::uint64_t parse_count(const std::string& text, const std::string& option, std::uint64_t max) {
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end || v > max)
+    throw Usage(option + " '" + shortened(text) + "': expected a whole number from 0 to " + std::to_string(max));
+  return v;
+}
+
+// "lo:hi" or "n", each in [1, max].
+std::pair<int, int> parse_range(const std::string& text, const std::string& option, std::uint64_t max) {
   auto colon = text.find(':');
   try {
-    std::size_t used = 0;
-    if (colon == std::string::npos) {
-      int v = std::stoi(text, &used);
-      if (used != text.size()) throw std::invalid_argument("");
-      return {v, v};
-    }
-    int lo = std::stoi(text.substr(0, colon), &used);
-    if (used != colon) throw std::invalid_argument("");
-    std::string rest = text.substr(colon + 1);
-    int hi = std::stoi(rest, &used);
-    if (used != rest.size()) throw std::invalid_argument("");
-    if (hi < lo) throw std::invalid_argument("");
-    return {lo, hi};
-  } catch (const std::exception&) {
-    throw Usage(option + " '" + text + "': expected lo:hi or a single integer");
+    const std::string lo_text = text.substr(0, colon),
+                      hi_text = colon == std::string::npos ? lo_text : text.substr(colon + 1);
+    auto lo = parse_count(lo_text, option, max), hi = parse_count(hi_text, option, max);
+    if (hi < lo) throw Usage("");
+    return {static_cast<int>(lo), static_cast<int>(hi)};
+  } catch (const Usage&) {
+    throw Usage(option + " '" + shortened(text) + "': expected lo:hi or a single whole number, at most " +
+                std::to_string(max));
   }
+}
+
+std::uint64_t saturating_product(std::uint64_t a, std::uint64_t b) {
+  if (a != 0 && b > std::numeric_limits<std::uint64_t>::max() / a) return std::numeric_limits<std::uint64_t>::max();
+  return a * b;
+}
+
+// The number of grid points, computed from the axes' sizes before
+// grid_points builds them (the per-axis cap does not bound the product).
+std::uint64_t grid_size(const Sweep& sweep, const std::vector<GridAxis>& axes) {
+  std::uint64_t product = 1;
+  for (const auto& p : sweep.parameters) {
+    std::optional<std::size_t> size;
+    for (const auto& axis : axes)
+      if (axis.name == p.name) size = axis.values.size();
+    if (!size) size = parse_grid_axis(p.name + "=" + p.default_values).values.size();
+    product = saturating_product(product, *size);
+  }
+  return product;
 }
 
 struct Options {
   std::string label;
   std::vector<std::string> grid;
+  std::string random_text, seed_text, max_rows_text = "1000000";
   int random = -1;
   std::optional<std::uint64_t> seed;
+  std::uint64_t max_rows = 1000000;
   std::string states, actions, horizons;
   std::string output;
   bool plot = false;
@@ -96,18 +131,43 @@ Plan make_plan(const Sweep& sweep, const Options& o) {
   plan.count = o.random;
   plan.seed = o.seed;
   if (!o.states.empty() || !o.actions.empty() || !o.horizons.empty()) {
+    // The reader's limits bound random instances too.
+    const ReadOptions limits;
     auto r = sweep.random_options;
-    if (!o.states.empty()) std::tie(r.min_states, r.max_states) = parse_range(o.states, "--states");
-    if (!o.actions.empty()) std::tie(r.min_actions, r.max_actions) = parse_range(o.actions, "--actions");
-    if (!o.horizons.empty()) std::tie(r.min_h, r.max_h) = parse_range(o.horizons, "--horizons");
+    if (!o.states.empty()) std::tie(r.min_states, r.max_states) = parse_range(o.states, "--states", limits.max_states);
+    if (!o.actions.empty())
+      std::tie(r.min_actions, r.max_actions) = parse_range(o.actions, "--actions", limits.max_actions);
+    if (!o.horizons.empty()) std::tie(r.min_h, r.max_h) = parse_range(o.horizons, "--horizons", limits.max_h);
     if (r.min_states < 1 || r.min_actions < 1 || r.min_h < 2)
       throw Usage("random instances need at least 1 state, 1 action and h >= 2");
+    const auto pairs =
+        saturating_product(static_cast<std::uint64_t>(r.max_states), static_cast<std::uint64_t>(r.max_actions));
+    if (pairs > limits.max_state_actions)
+      throw Usage("--states and --actions: up to " + std::to_string(pairs) + " state-action pairs, more than " +
+                  std::to_string(limits.max_state_actions));
     plan.random_options = r;
   }
   if (sweep.kind == Kind::tightness && (plan.count >= 0 || plan.seed || plan.random_options))
     throw Usage(sweep.label + " is a tightness result: give --grid, not --random/--seed/--states/--actions/--horizons");
   if (sweep.kind == Kind::bound && !plan.grid.empty())
     throw Usage(sweep.label + " is a bound checked on random instances: give --random N [--seed S], not --grid");
+  if (sweep.kind == Kind::bound) {
+    const auto count = static_cast<std::uint64_t>(plan.count >= 0 ? plan.count : sweep.default_count);
+    if (count > o.max_rows)
+      throw Usage("--random " + std::to_string(count) + ": more than --max-rows " + std::to_string(o.max_rows));
+    // The CSV's seed column is a signed 64-bit integer: the last seed must fit it.
+    const std::uint64_t seed = plan.seed.value_or(sweep.default_seed), top = std::numeric_limits<std::int64_t>::max();
+    if (seed > top || (count > 0 && count - 1 > top - seed))
+      throw Usage("--seed " + std::to_string(seed) + " with " + std::to_string(count) +
+                  " instances: the seeds must stay at most " + std::to_string(top));
+  } else {
+    const auto points = grid_size(sweep, plan.grid);
+    if (points > o.max_rows)
+      throw Usage(
+          "the grid has " +
+          (points == std::numeric_limits<std::uint64_t>::max() ? std::string("over 2^64") : std::to_string(points)) +
+          " points (the product of its axes' sizes), more than --max-rows " + std::to_string(o.max_rows));
+  }
   grid_points(sweep, plan.grid);  // validates the grid before any output
   return plan;
 }
@@ -116,6 +176,7 @@ std::string plan_text(const Sweep& sweep, const Plan& plan, const Summary& summa
   if (sweep.kind == Kind::bound) {
     int count = plan.count >= 0 ? plan.count : sweep.default_count;
     auto seed = plan.seed.value_or(sweep.default_seed);
+    if (count == 0) return "no random instances";
     return std::to_string(summary.rows) + " of " + std::to_string(count) + " random instances, seeds " +
            std::to_string(seed) + ".." + std::to_string(seed + static_cast<std::uint64_t>(count) - 1);
   }
@@ -139,12 +200,27 @@ std::function<void(int, int)> progress_for(const std::string& label, bool quiet)
   };
 }
 
-// Runs one sweep into `fd`; returns its summary.
-Summary run_into(const Sweep& sweep, const Plan& plan, int fd, bool quiet) {
+// Runs one sweep into `fd` (called `name` in messages); returns its summary.
+Summary run_into(const Sweep& sweep, const Plan& plan, int fd, const std::string& name, bool quiet) {
   return run_sweep(
-      sweep, plan, [fd](const std::string& line) { write_all(fd, line); }, progress_for(sweep.label, quiet),
-      &interrupted);
+      sweep, plan, [fd, &name](const std::string& line) { write_all(fd, line, name); },
+      progress_for(sweep.label, quiet), &interrupted);
 }
+
+// A CSV to plot again: unreadable is an I/O failure, malformed is bad input.
+CsvTable read_csv_input(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw IoError(path, path + " is a directory, not a CSV file");
+  if (!std::ifstream(path)) throw IoError(path, "cannot read " + path + ": " + std::strerror(errno));
+  try {
+    return read_csv(path);
+  } catch (const std::runtime_error& e) {
+    throw Usage(path + ": " + e.what());
+  }
+}
+
+// Where olc_sweep is, for "out of memory while ...".
+const char* stage = "reading the options";
 
 void print_summary(std::ostream& out, const Sweep& sweep, const Summary& s) {
   out << sweep.label << ": " << s.rows << " rows, " << s.in_scope << " in scope, " << s.violations << " violations, "
@@ -186,22 +262,24 @@ int run_all(const Options& o) {
     e.stem = file_stem(sweep.label);
     const std::string csv = (dir / (e.stem + ".csv")).string();
     int fd = ::open(csv.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) throw std::runtime_error("cannot write " + csv + ": " + std::strerror(errno));
+    if (fd < 0) throw IoError(csv, "cannot write " + csv + ": " + std::strerror(errno));
+    stage = "running a sweep";
     try {
-      e.summary = run_into(sweep, plan, fd, o.quiet);
+      e.summary = run_into(sweep, plan, fd, csv, o.quiet);
     } catch (...) {
       ::close(fd);
       throw;
     }
-    ::close(fd);
+    close_checked(fd, csv);
     print_summary(std::cout, sweep, e.summary);
     if (e.summary.interrupted) return exit_interrupted;
     e.plan = plan_text(sweep, plan, e.summary);
+    stage = "plotting";
     try {
       plot_sweep(sweep, read_csv(csv), (dir / e.stem).string());
     } catch (const std::exception& error) {
       e.plot_error = error.what();
-      std::cerr << "olc_sweep: " << sweep.label << ": " << error.what() << "\n";
+      std::cerr << "olc_sweep: " << sweep.label << ": " << shortened(error.what(), 2000) << "\n";
       status = exit_failure;
     }
     e.erratum = erratum_for(sweep, dir);
@@ -209,9 +287,11 @@ int run_all(const Options& o) {
     entries.push_back(std::move(e));
   }
   const std::string index = (dir / "index.md").string();
+  stage = "writing the index";
   std::ofstream out(index);
   out << index_markdown(entries);
-  if (!out.flush()) throw std::runtime_error("cannot write " + index);
+  out.close();
+  if (!out) throw IoError(index, "cannot write " + index);
   std::cout << "index: " << index << "\n";
   return status;
 }
@@ -227,6 +307,70 @@ void list_sweeps() {
   }
 }
 
+int run(const Options& given) {
+  Options o = given;
+  if (!o.random_text.empty())
+    o.random = static_cast<int>(parse_count(o.random_text, "--random", std::numeric_limits<int>::max()));
+  o.max_rows = parse_count(o.max_rows_text, "--max-rows", std::numeric_limits<std::uint64_t>::max());
+  if (!o.seed_text.empty())
+    o.seed = parse_count(o.seed_text, "--seed", static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()));
+  if (o.list) {
+    list_sweeps();
+    return 0;
+  }
+  if (o.all) {
+    if (!o.label.empty() || !o.grid.empty() || !o.output.empty() || !o.replot.empty())
+      throw Usage("--all runs every default sweep: give no label, --grid, -o or --replot with it");
+    return run_all(o);
+  }
+  if (o.label.empty()) throw Usage("give a result's label (see --list), or --all");
+  const Sweep* sweep = find_sweep(o.label);
+  if (!sweep) throw Usage("no sweep for '" + o.label + "' (see --list)");
+  if (!o.replot.empty()) {
+    std::string base = o.replot.size() > 4 && o.replot.substr(o.replot.size() - 4) == ".csv"
+                           ? o.replot.substr(0, o.replot.size() - 4)
+                           : o.replot;
+    auto table = read_csv_input(o.replot);
+    stage = "plotting";
+    auto files = plot_sweep(*sweep, table, base, o.x_axis);
+    std::cerr << "plot: " << files.svg << ", " << files.png << "\n";
+    return 0;
+  }
+  if (o.plot && o.output.empty()) throw Usage("--plot needs -o FILE.csv (the plot goes beside it)");
+  if (!o.x_axis.empty() && !o.plot) throw Usage("--x needs --plot");
+  Plan plan = make_plan(*sweep, o);
+  int fd = STDOUT_FILENO;
+  const std::string name = o.output.empty() ? "standard output" : o.output;
+  if (!o.output.empty()) {
+    fd = ::open(o.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) throw IoError(name, "cannot write " + name + ": " + std::strerror(errno));
+  }
+  stage = "running the sweep";
+  Summary summary;
+  try {
+    summary = run_into(*sweep, plan, fd, name, o.quiet);
+  } catch (...) {
+    if (fd != STDOUT_FILENO) ::close(fd);
+    throw;
+  }
+  if (fd != STDOUT_FILENO) close_checked(fd, name);
+  print_summary(std::cerr, *sweep, summary);
+  if (summary.interrupted) {
+    std::cerr << "olc_sweep: interrupted; " << (o.output.empty() ? "the output" : o.output) << " holds the "
+              << summary.rows << " rows done\n";
+    return exit_interrupted;
+  }
+  if (o.plot) {
+    std::string base = o.output.size() > 4 && o.output.substr(o.output.size() - 4) == ".csv"
+                           ? o.output.substr(0, o.output.size() - 4)
+                           : o.output;
+    stage = "plotting";
+    auto files = plot_sweep(*sweep, read_csv(o.output), base, o.x_axis);
+    std::cerr << "plot: " << files.svg << ", " << files.png << "\n";
+  }
+  return status_of(summary);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -237,7 +381,8 @@ int main(int argc, char** argv) {
       "meeting the hypotheses, each hypothesis constant computed on the instance (--random, --seed).\n"
       "Exact arithmetic; CSV columns: the parameters (or seed and instance size), the hypothesis constants,\n"
       "bound, actual, ratio (p/q, each with a _decimal column), in_scope, holds, note.\n"
-      "Exit status: 0 every row agrees with the statement; 1 a file or gnuplot failed; 2 bad options;\n"
+      "Exit status: 0 every row agrees with the statement; 1 a file, a write or gnuplot failed; 2 bad options,\n"
+      "a limit exceeded (--max-rows) or out of memory;\n"
       "3 some row violates the statement or failed to compute; 130 interrupted (the CSV holds the rows done).\n"
       "Examples:\n"
       "  olc_sweep --list\n"
@@ -249,9 +394,11 @@ int main(int argc, char** argv) {
   app.add_option("--grid", o.grid,
                  "tightness: a parameter's values, name=lo:hi:step (inclusive, exact: 0:1/2:1/10), name=v1,v2,... "
                  "or name=v; repeat or list several; unset parameters take their defaults (see --list)");
-  app.add_option("--random", o.random, "bounds: the number of random instances (default per result)")
-      ->check(CLI::Range(0, 100000000));
-  app.add_option("--seed", o.seed, "bounds: the first seed (instances use seed, seed+1, ...)");
+  app.add_option("--random", o.random_text, "bounds: the number of random instances (default per result)");
+  app.add_option("--seed", o.seed_text, "bounds: the first seed (instances use seed, seed+1, ...; at most 2^63 - 1)");
+  app.add_option("--max-rows", o.max_rows_text,
+                 "most rows a sweep may have: grid points (the product of the axes' sizes) or random instances")
+      ->capture_default_str();
   app.add_option("--states", o.states, "bounds: number of states of the random instances, lo:hi (default 2:5)");
   app.add_option("--actions", o.actions, "bounds: number of actions, lo:hi (default 2:3)");
   app.add_option("--horizons", o.horizons, "bounds: critic chunk length h, lo:hi (default 2:4)");
@@ -266,66 +413,39 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : exit_bad_usage;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "olc_sweep: " << shortened(e.what(), 2000) << " (see --help)\n";
+    return exit_bad_usage;
   }
+  throw_bad_alloc_from_gmp();
   struct sigaction action {};
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
+  // Every failure ends here as one line: 2 bad options or a limit, 1 I/O.
+  auto fail = [](int code, const std::string& message) {
+    std::cerr << "olc_sweep: " << shortened(message, 2000) << "\n";
+    return code;
+  };
   try {
-    if (o.list) {
-      list_sweeps();
-      return 0;
-    }
-    if (o.all) {
-      if (!o.label.empty() || !o.grid.empty() || !o.output.empty() || !o.replot.empty())
-        throw Usage("--all runs every default sweep: give no label, --grid, -o or --replot with it");
-      return run_all(o);
-    }
-    if (o.label.empty()) throw Usage("give a result's label (see --list), or --all");
-    const Sweep* sweep = find_sweep(o.label);
-    if (!sweep) throw Usage("no sweep for '" + o.label + "' (see --list)");
-    if (!o.replot.empty()) {
-      std::string base = o.replot.size() > 4 && o.replot.substr(o.replot.size() - 4) == ".csv"
-                             ? o.replot.substr(0, o.replot.size() - 4)
-                             : o.replot;
-      auto files = plot_sweep(*sweep, read_csv(o.replot), base, o.x_axis);
-      std::cerr << "plot: " << files.svg << ", " << files.png << "\n";
-      return 0;
-    }
-    if (o.plot && o.output.empty()) throw Usage("--plot needs -o FILE.csv (the plot goes beside it)");
-    if (!o.x_axis.empty() && !o.plot) throw Usage("--x needs --plot");
-    Plan plan = make_plan(*sweep, o);
-    int fd = STDOUT_FILENO;
-    if (!o.output.empty()) {
-      fd = ::open(o.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd < 0) throw std::runtime_error("cannot write " + o.output + ": " + std::strerror(errno));
-    }
-    Summary summary = run_into(*sweep, plan, fd, o.quiet);
-    if (fd != STDOUT_FILENO) ::close(fd);
-    print_summary(std::cerr, *sweep, summary);
-    if (summary.interrupted) {
-      std::cerr << "olc_sweep: interrupted; " << (o.output.empty() ? "the output" : o.output) << " holds the "
-                << summary.rows << " rows done\n";
-      return exit_interrupted;
-    }
-    if (o.plot) {
-      std::string base = o.output.size() > 4 && o.output.substr(o.output.size() - 4) == ".csv"
-                             ? o.output.substr(0, o.output.size() - 4)
-                             : o.output;
-      auto files = plot_sweep(*sweep, read_csv(o.output), base, o.x_axis);
-      std::cerr << "plot: " << files.svg << ", " << files.png << "\n";
-    }
-    return status_of(summary);
+    const int status = run(o);
+    std::cout.flush();
+    if (!std::cout)
+      throw IoError("standard output", std::string("cannot write standard output: ") + std::strerror(errno));
+    return status;
+  } catch (const IoError& e) {
+    return fail(exit_failure, e.what());
   } catch (const Usage& e) {
-    std::cerr << "olc_sweep: " << e.what() << "\n";
-    return exit_bad_usage;
+    return fail(exit_bad_usage, e.what());
   } catch (const SweepError& e) {
-    std::cerr << "olc_sweep: " << e.what() << "\n";
-    return exit_bad_usage;
+    return fail(exit_bad_usage, e.what());
+  } catch (const InputError& e) {
+    return fail(exit_bad_usage, e.path + ": " + e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(exit_bad_usage, std::string("out of memory while ") + stage + "; try a smaller --grid or --random");
   } catch (const std::exception& e) {
-    std::cerr << "olc_sweep: " << e.what() << "\n";
-    return exit_failure;
+    return fail(exit_failure, e.what());  // gnuplot and other external failures
+  } catch (...) {
+    return fail(exit_failure, "unexpected failure while " + std::string(stage));
   }
 }

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
+#include <new>
 #include <sstream>
+
+#include "mdp/out_of_memory.hpp"
 
 namespace olc {
 namespace {
@@ -54,7 +58,21 @@ std::optional<Rational> parse_decimal(const std::string& text) {
   return negative ? Rational(-value) : value;
 }
 
+void* gmp_allocate(std::size_t size) {
+  void* p = std::malloc(size);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+void* gmp_reallocate(void* old, std::size_t, std::size_t size) {
+  void* p = std::realloc(old, size);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+void gmp_free(void* p, std::size_t) { std::free(p); }
+
 }  // namespace
+
+void throw_bad_alloc_from_gmp() { mp_set_memory_functions(gmp_allocate, gmp_reallocate, gmp_free); }
 
 std::optional<Rational> parse_rational(const std::string& raw) {
   std::string text;
