@@ -117,7 +117,8 @@ ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataDistributi
   SemiMdp<S> model;
   model.options.resize(static_cast<std::size_t>(mdp.num_states()));
   const S gh = power(mdp.gamma, h);
-  for (const auto& [s, p] : starts) {
+  for (const auto& start : starts) {
+    const int s = start.first;  // a copy: clang 14 cannot capture a structured binding
     for_each_supported_chunk(mdp, data, s, h, [&](const ChunkLeaf<S>& leaf) {
       const S inverse = S(1) / leaf.probability;
       S reward(0), discount(1);
