@@ -1,0 +1,26 @@
+# libFuzzer harness for the reader, built with clang only (cmake -DOLC_FUZZ=ON
+# with CXX=clang++); `ctest -L fuzz` runs it for a bounded time from a seed
+# corpus of examples/ (docs/testing.md: how to run it longer).
+option(OLC_FUZZ "build the libFuzzer harness of the reader (needs clang)" OFF)
+if(OLC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OLC_FUZZ needs clang and libFuzzer: configure with CXX=clang++")
+  endif()
+  set(olc_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  # The reader's sources are compiled into the harness, so they are instrumented.
+  add_executable(fuzz_reader fuzz/fuzz_reader.cpp ${PROJECT_SOURCE_DIR}/mdp/json_io.cpp
+                             ${PROJECT_SOURCE_DIR}/mdp/scalar.cpp)
+  target_include_directories(fuzz_reader PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fuzz_reader PRIVATE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
+                                            ${MPFR_LIBRARY} ${GMP_LIBRARY})
+  target_compile_options(fuzz_reader PRIVATE ${olc_fuzz_flags} -g)
+  target_link_options(fuzz_reader PRIVATE ${olc_fuzz_flags})
+  # New inputs go to the build tree; examples/ is only read.
+  set(olc_fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_reader_corpus)
+  file(MAKE_DIRECTORY ${olc_fuzz_corpus})
+  set(OLC_FUZZ_SECONDS 30 CACHE STRING "seconds the fuzz ctest entry runs fuzz_reader")
+  add_test(NAME fuzz_reader
+           COMMAND fuzz_reader -max_total_time=${OLC_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+                   -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/reader.dict ${olc_fuzz_corpus} ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(fuzz_reader PROPERTIES LABELS fuzz TIMEOUT 600)
+endif()
