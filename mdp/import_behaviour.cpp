@@ -103,9 +103,9 @@ json parse_file(const std::string& text, const std::string& file) {
 std::string key_text(const json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
 
 WrittenNumber number(const json& j, const std::string& where) {
-  if (j.is_number_integer() || j.is_string())
-    if (auto n = parse_written_number(key_text(j))) return *n;
-  throw InputError(where, "expected a finite number, got " + j.dump());
+  if (auto text = written_number_text(j))
+    if (auto n = parse_written_number(*text)) return *n;
+  throw InputError(where, std::string("expected a finite number, got ") + j.type_name());
 }
 
 int lookup(const std::vector<std::string>& names, const json& j, const std::string& where, const char* what) {

@@ -20,12 +20,11 @@ struct Entry {
 std::string key_text(const json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
 
 WrittenNumber number(const json& j, const std::string& where, const char* what) {
-  if (j.is_number_integer() || j.is_string()) {
-    std::string text = key_text(j);
-    if (auto n = parse_written_number(text)) return *n;
-    throw InputError(where, std::string(what) + " \"" + text + "\" is not a finite number");
+  if (auto text = written_number_text(j)) {
+    if (auto n = parse_written_number(*text)) return *n;
+    throw InputError(where, std::string(what) + " \"" + *text + "\" is not a finite number");
   }
-  throw InputError(where, std::string(what) + " must be a number, got " + j.dump());
+  throw InputError(where, std::string(what) + " must be a number, got " + j.type_name());
 }
 
 }  // namespace
@@ -61,7 +60,7 @@ ImportedModel import_gymnasium(const std::string& text, const std::string& file,
           throw InputError(ep, "expected [p, next_state, reward, terminated], got " + t.dump());
         Entry e;
         e.p = number(t[0], ep, "probability");
-        if (!t[1].is_string() && !t[1].is_number_integer())
+        if (!t[1].is_string() && !t[1].is_number_integer() && !written_number_text(t[1]))
           throw InputError(ep, "next state must be a state key, got " + t[1].dump());
         e.next = key_text(t[1]);
         e.reward = number(t[2], ep, "reward");

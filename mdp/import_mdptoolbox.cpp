@@ -125,10 +125,9 @@ void expect_array(const json& j, const std::string& where) {
 }
 
 Cell json_cell(const json& j, const std::string& where) {
-  if (!j.is_number_integer() && !j.is_string())
-    throw InputError(where, "expected a number, got " + std::string(j.type_name()));
-  std::string text = j.is_string() ? j.get<std::string>() : j.dump();
-  return {parse_cell(text, where), where};
+  auto text = written_number_text(j);
+  if (!text) throw InputError(where, "expected a number, got " + std::string(j.type_name()));
+  return {parse_cell(*text, where), where};
 }
 
 std::vector<Cell> json_vector(const json& j, const std::string& where) {

@@ -1,7 +1,12 @@
 #include "mdp/scalar.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
+#include <new>
 #include <sstream>
+
+#include "mdp/out_of_memory.hpp"
 
 namespace olc {
 namespace {
@@ -40,7 +45,9 @@ std::optional<Rational> parse_decimal(const std::string& text) {
     if (i < text.size() && (text[i] == '-' || text[i] == '+')) exp_negative = text[i++] == '-';
     std::string digits;
     while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) digits += text[i++];
-    if (digits.empty() || digits.size() > 6) return std::nullopt;
+    if (digits.empty()) return std::nullopt;
+    digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size() - 1));  // "1e0000001" is 1e1
+    if (digits.size() > 6) return std::nullopt;
     exponent = std::stoll(digits) * (exp_negative ? -1 : 1);
   }
   if (i != text.size()) return std::nullopt;
@@ -51,7 +58,21 @@ std::optional<Rational> parse_decimal(const std::string& text) {
   return negative ? Rational(-value) : value;
 }
 
+void* gmp_allocate(std::size_t size) {
+  void* p = std::malloc(size);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+void* gmp_reallocate(void* old, std::size_t, std::size_t size) {
+  void* p = std::realloc(old, size);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+void gmp_free(void* p, std::size_t) { std::free(p); }
+
 }  // namespace
+
+void throw_bad_alloc_from_gmp() { mp_set_memory_functions(gmp_allocate, gmp_reallocate, gmp_free); }
 
 std::optional<Rational> parse_rational(const std::string& raw) {
   std::string text;
