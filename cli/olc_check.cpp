@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "mdp/json_io.hpp"
+#include "mdp/out_of_memory.hpp"
 #include "mdp/representable.hpp"
 #include "properties/analysis.hpp"
 
@@ -25,7 +26,10 @@ struct Options {
   bool json_output = false;
   bool chunks = true;
   bool exact_recheck = true;
+  ReadOptions limits;  // the reader's limits (--max-input-bytes, ...)
 };
+
+constexpr int exit_io = 1;
 
 // Exact values as "p/q" strings, MPFR as digit strings, doubles as numbers.
 json value(const Rational& x) { return to_text(x); }
@@ -459,11 +463,14 @@ int main(int argc, char** argv) {
       "olc_check: exact analysis of a tabular MDP and its offline data against the theory of action-chunking "
       "Q-learning (\"Decoupled Q-Chunking\"): open-loop consistency, every value the theory speaks of, and each "
       "theorem's bound beside what the instance shows.\n"
-      "Exit codes: 0 success; 2 bad input or a limit exceeded (nothing else printed); 3 a result's computed "
+      "Exit codes: 0 success; 1 a file could not be read or the report written; 2 bad input or a limit exceeded "
+      "(nothing else printed); 3 a result's computed "
       "hypotheses hold and its bound is certainly VIOLATED, beyond the certified error bound in the floating modes "
       "(a counterexample to the paper; never for a row undecided within rounding)."};
   Options options;
-  app.add_option("file", options.file, "instance in the olc-mdp/1 JSON format (docs/input-format.md)")->required();
+  app.add_option("file", options.file,
+                 "instance in the olc-mdp/1 JSON format (docs/input-format.md); - reads standard input")
+      ->required();
   app.add_option("--scalar", options.scalar,
                  "arithmetic: exact (rationals on GMP; decimals in the input are read exactly), mpfr (MPFR floats "
                  "of --digits decimal digits) or double (values to a certified error bound, inputs' sums checked "
@@ -476,6 +483,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-chunks", options.max_chunks,
                  "most supported (s_t, chunk) pairs to enumerate (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac); "
                  "past it olc_check stops and says how many it would need")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62))
       ->capture_default_str();
   app.add_flag(
       "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
@@ -485,31 +493,77 @@ int main(int argc, char** argv) {
       "--no-exact-recheck", [&](std::int64_t) { options.exact_recheck = false; },
       "in the floating modes, leave rows undecided within rounding as they are instead of re-deciding them in exact "
       "arithmetic (done by default on instances of at most 200 states and 20000 supported chunks)");
+  // The reader's limits, each with its default (docs/input-format.md, "Limits").
+  auto& limits = options.limits;
+  auto limit = [&](const char* name, std::uint64_t& field, const char* what) {
+    app.add_option(name, field, what)
+        ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62))
+        ->capture_default_str();
+  };
+  limit("--max-input-bytes", limits.max_input_bytes, "largest input accepted, in bytes");
+  app.add_option("--max-depth", limits.max_depth, "deepest nesting of JSON arrays and objects accepted")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  limit("--max-number-digits", limits.max_number_digits, "most digits in one integer of a number in the input");
+  limit("--max-exponent", limits.max_exponent, "largest decimal exponent magnitude of a number in the input");
+  limit("--max-h", limits.max_h, "largest chunk length h accepted");
+  limit("--max-n", limits.max_n, "largest n-step length n accepted");
+  limit("--max-states", limits.max_states, "most states accepted");
+  limit("--max-actions", limits.max_actions, "most actions accepted");
+  limit("--max-state-actions", limits.max_state_actions, "largest states x actions accepted (T and r are dense in it)");
+  limit("--max-transitions", limits.max_transitions, "most next-state entries in \"transitions\"");
+  limit("--max-data-entries", limits.max_data_entries,
+        "most policy-table and segment entries (episodes after their windows)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : exit_bad_input;
   }
+  throw_bad_alloc_from_gmp();
+  int status = 0;
   try {
-    ReadOptions read_options;
+    // "-" reads standard input (once: both readings below parse the same text).
+    std::optional<std::string> text;
+    if (options.file == "-") {
+      std::string all;
+      char buffer[1 << 16];
+      while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+        all.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
+        if (all.size() > limits.max_input_bytes)
+          throw InputError("$", "the input is larger than " + std::to_string(limits.max_input_bytes) +
+                                    " bytes (raise --max-input-bytes)");
+      }
+      text = std::move(all);
+    }
+    auto read = [&](const ReadOptions& read_options) {
+      return text ? read_instance_string(*text, read_options) : read_instance_file(options.file, read_options);
+    };
+    ReadOptions read_options = limits;
     if (options.scalar != "exact") read_options.sum_tolerance = Rational(1, 1000000000);
-    auto exact = read_instance_file(options.file, read_options);
-    if (options.scalar == "exact") return report(exact, options, nullptr);
-    // The exact re-check of undecided rows needs the input's sums to be
-    // exactly 1 (the floating modes accept them within 1e-9).
-    std::optional<Instance<Rational>> strict;
-    try {
-      strict = read_instance_file(options.file);
-    } catch (const InputError&) {
+    auto exact = read(read_options);
+    if (options.scalar == "exact") {
+      status = report(exact, options, nullptr);
+    } else {
+      // The exact re-check of undecided rows needs the input's sums to be
+      // exactly 1 (the floating modes accept them within 1e-9).
+      std::optional<Instance<Rational>> strict;
+      try {
+        strict = read(limits);
+      } catch (const InputError&) {
+      }
+      const Instance<Rational>* recheck = strict ? &*strict : nullptr;
+      if (options.scalar == "mpfr") {
+        Mpfr::default_precision(static_cast<unsigned>(options.digits));
+        status = report(convert_instance<Mpfr>(exact), options, recheck);
+      } else {
+        require_double(exact);
+        status = report(convert_instance<double>(exact), options, recheck);
+      }
     }
-    const Instance<Rational>* recheck = strict ? &*strict : nullptr;
-    if (options.scalar == "mpfr") {
-      Mpfr::default_precision(static_cast<unsigned>(options.digits));
-      return report(convert_instance<Mpfr>(exact), options, recheck);
-    }
-    require_double(exact);
-    return report(convert_instance<double>(exact), options, recheck);
+  } catch (const IoError& e) {
+    std::cerr << "olc_check: " << e.file << ": " << e.what() << "\n";
+    return exit_io;
   } catch (const InputError& e) {
     std::cerr << "olc_check: " << options.file << ": " << e.path << ": " << e.what() << "\n";
     return exit_bad_input;
@@ -524,4 +578,10 @@ int main(int argc, char** argv) {
     std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";
     return exit_bad_input;
   }
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "olc_check: cannot write the report to standard output\n";
+    return exit_io;
+  }
+  return status;
 }

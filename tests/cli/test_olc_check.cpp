@@ -91,7 +91,10 @@ TEST(OlcCheckText, ReadableReportNamesTheWitness) {
 TEST(OlcCheckHelp, DocumentsEveryOption) {
   auto run = run_olc_check("--help");
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* option : {"--scalar", "--digits", "--max-chunks", "--no-chunks", "--json"})
+  for (const char* option :
+       {"--scalar", "--digits", "--max-chunks", "--no-chunks", "--json", "--no-exact-recheck", "--max-input-bytes",
+        "--max-depth", "--max-number-digits", "--max-exponent", "--max-h", "--max-n", "--max-states", "--max-actions",
+        "--max-state-actions", "--max-transitions", "--max-data-entries"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 
@@ -99,8 +102,35 @@ TEST(OlcCheckErrors, BadCommandLine) {
   EXPECT_EQ(run_olc_check("--scalar quad x.json").exit_code, 2);
   EXPECT_EQ(run_olc_check("").exit_code, 2);
   auto missing = run_olc_check("/nonexistent/file.json");
-  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.exit_code, 1);  // I/O, not bad input
   EXPECT_NE(missing.err.find("cannot open"), std::string::npos);
+  auto directory = run_olc_check(std::string(OLC_SOURCE_DIR) + "/examples");
+  EXPECT_EQ(directory.exit_code, 1);
+  EXPECT_NE(directory.err.find("is a directory"), std::string::npos) << directory.err;
+  for (const char* bad : {"--max-chunks -1", "--max-chunks 18446744073709551616", "--max-chunks 0"})
+    EXPECT_EQ(run_olc_check(std::string(bad) + " x.json").exit_code, 2) << bad;
+}
+
+// Standard input as "-", limits as flags, and a report that cannot be written.
+TEST(OlcCheckErrors, StandardInputLimitsAndWriteFailures) {
+  auto file = std::filesystem::temp_directory_path() / ("olc_check_stdin_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(file) << olc::test::fork_mdp(olc::test::fork_components);
+  auto dir = std::filesystem::temp_directory_path();
+  auto err = dir / ("olc_check_stdin_err_" + std::to_string(::getpid()));
+  auto out = dir / ("olc_check_stdin_out_" + std::to_string(::getpid()));
+  auto shell = [&](const std::string& args) {
+    std::string command = std::string(OLC_CHECK_BINARY) + " " + args + " < " + file.string() + " > " + out.string() +
+                          " 2> " + err.string();
+    return WEXITSTATUS(std::system(command.c_str()));
+  };
+  ASSERT_EQ(shell("--json -"), 0) << slurp(err);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out))["weak_eps"], "1/2");
+  EXPECT_EQ(shell("--max-input-bytes 100 -"), 2);
+  EXPECT_NE(slurp(err).find("--max-input-bytes"), std::string::npos) << slurp(err);
+  EXPECT_EQ(shell("--max-h 1 -"), 2);  // the fork has h = 2
+  std::string command = std::string(OLC_CHECK_BINARY) + " " + file.string() + " > /dev/full 2> " + err.string();
+  EXPECT_EQ(WEXITSTATUS(std::system(command.c_str())), 1);
+  EXPECT_NE(slurp(err).find("cannot write"), std::string::npos) << slurp(err);
 }
 
 TEST(OlcCheckErrors, MalformedJson) { expect_rejected("{\"gamma\": 0.5,,}", "$", "malformed JSON at line 1"); }
@@ -355,7 +385,8 @@ TEST(OlcCheckErrors, ValuesADoubleCannotHold) {
   const std::string denominator = "1" + std::string(400, '0');
   std::string nines(400, '9');
   const std::string tiny = R"({"gamma": "1/2", "h": 1, "states": ["s", "t"], "actions": ["a"],
-      "transitions": {"s": {"a": {"s": "1/)" + denominator + R"(", "t": ")" + nines + "/" + denominator + R"("}},
+      "transitions": {"s": {"a": {"s": "1/)" +
+                           denominator + R"(", "t": ")" + nines + "/" + denominator + R"("}},
                       "t": {"a": {"s": 1}}},
       "data": {"components": [{"weight": 1, "start": {"s": "1/2", "t": "1/2"}, "policy": {"s": {"a": 1}, "t": {"a": 1}}}]}})";
   auto under = run_on_text(tiny, "--scalar double");
