@@ -1,7 +1,9 @@
 // What the sweeps need around the kernel: the random instance families that
-// meet a result's hypotheses by design (each hypothesis is then computed on
-// the instance by properties/, never assumed), and one support check that
-// properties/data_star.hpp does not have.
+// meet a result's hypotheses by design, and one support check that
+// properties/data_star.hpp does not have. Each hypothesis is computed on the
+// instance by the result's module (properties/results/), never assumed and
+// never assembled here: a sweep runs compute_facts on the instance and reads
+// <label>_hypotheses and the panel's row.
 #pragma once
 
 #include <algorithm>
@@ -10,10 +12,23 @@
 
 #include "mdp/chunk_tree.hpp"
 #include "mdp/random_instances.hpp"
+#include "properties/analysis.hpp"
 #include "properties/data_star.hpp"
 #include "solvers/optimal.hpp"
 
 namespace olc::reports {
+
+// A hypothesis certainly holds (the sweeps are exact: never undecided), and
+// every hypothesis of a result's list does.
+inline bool holds(const Hypothesis<Rational>& h) { return h.holds == Truth::yes; }
+
+template <class Hypotheses>
+bool hypotheses_hold(const Hypotheses& h) {
+  return all_hold(h.list()) == Truth::yes;
+}
+
+// The constant a hypothesis computes (eps_h, theta, alpha, delta_n, ...).
+inline const Rational& constant(const Hypothesis<Rational>& h) { return h.constant.value(); }
 
 // The paper's r in [0, 1]: every closed form assumes it.
 inline bool rewards_in_unit_interval(const Mdp<Rational>& mdp) {

@@ -1,6 +1,8 @@
 // Shared pieces of the sweep definitions (reports/sweeps_*.cpp).
 #pragma once
 
+#include <initializer_list>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -47,27 +49,34 @@ inline std::string state_name(const Mdp<Rational>& mdp, int s) {
   return s < 0 ? std::string() : mdp.state_names[static_cast<std::size_t>(s)];
 }
 
-// max over `states` of V*(s) - value, with value at its worst (lo) end: the
-// gap an upper bound must cover whatever the free choices are.
-struct Gap {
-  Rational value{0};
-  int state = -1;
-  bool exact = true;  // every interval was a point
-};
-
-inline Gap worst_gap(const std::vector<Rational>& reference, const ExecutedValue<Rational>& executed,
-                     const std::vector<int>& states) {
-  Gap g;
-  for (int s : states) {
-    Rational d = reference[static_cast<std::size_t>(s)] - executed.lo[static_cast<std::size_t>(s)];
-    if (g.state < 0 || d > g.value) g.value = d, g.state = s;
-    g.exact = g.exact && executed.exact_at(s);
-  }
-  return g;
+// The facts a sweep reads at a construction's state exist there.
+inline void require_facts(const Analysis<Rational>& a, std::initializer_list<const char*> quantities) {
+  if (auto missing = a.missing(quantities)) throw std::runtime_error("not evaluated: " + *missing);
 }
 
-inline std::string interval_note(const Gap& g) {
-  return g.exact ? std::string() : "some executed values are intervals (uncovered states); actual uses the worst end";
+// The row's main check; a row that a missing quantity left without checks is
+// an error of the sweep's instance family.
+inline const Check<Rational>& main_check(const ResultRow<Rational>& row) {
+  if (row.checks.empty()) throw std::runtime_error(row.label + " not evaluated: " + row.not_evaluated.value_or("?"));
+  return row.main();
+}
+
+// bound, actual and the state attaining actual, from a check of the result's
+// row (properties/results/): the worst state of the result's scope, at the
+// worst end of each interval (the end an upper bound must cover, or the one a
+// lower bound must stay below, whatever the free choices are).
+inline void put_check(const ResultRow<Rational>& row, const Mdp<Rational>& mdp, Cells& cells) {
+  const auto& check = main_check(row);
+  cells["bound"] = check.bound;
+  cells["actual"] = check.lower_bound ? check.actual.lo : check.actual.hi;
+  cells["state"] = state_name(mdp, check.witness);
+}
+
+inline std::string interval_note(const ExecutedValue<Rational>& executed, const std::vector<int>& states) {
+  for (int s : states)
+    if (!executed.exact_at(s))
+      return "some executed values are intervals (uncovered states); actual uses the worst end";
+  return "";
 }
 
 }  // namespace olc::reports::detail

@@ -2,10 +2,9 @@
 // corollary:vb, corollary:vbtight.
 #include "constructions/corollary_vbtight.hpp"
 #include "constructions/thm_bcvbiastight.hpp"
+#include "properties/analysis.hpp"
 #include "properties/bounds.hpp"
-#include "properties/olc.hpp"
 #include "reports/sweep_util.hpp"
-#include "solvers/chunk_values.hpp"
 
 namespace olc::reports::detail {
 
@@ -31,26 +30,14 @@ Sweep bcvbias() {
   s.default_count = 40;
   s.default_seed = 1;
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
-    auto instance = random::random_instance(seed, o);
-    const auto& mdp = instance.mdp;
-    const int h = instance.h;
+    const auto instance = random::random_instance(seed, o);
+    const auto a = compute_facts(instance, {.chunks = false});
+    const auto hypotheses = results::thm_bcvbias_hypotheses(a);
     Cells c;
     describe(instance, c);
-    auto olc = open_loop_consistency(mdp, instance.data, h, {false});
-    auto vhat = behaviour_chunk_value(mdp, instance.data, h);
-    auto vac = cloned_chunk_policy_value(mdp, instance.data, h);
-    Rational worst(0);
-    int at = -1;
-    for (const auto& [st, value] : vhat) {
-      Rational d = std::max(abs_value(vac.lo[static_cast<std::size_t>(st)] - value),
-                            abs_value(vac.hi[static_cast<std::size_t>(st)] - value));
-      if (at < 0 || d > worst) worst = d, at = st;
-    }
-    c["eps"] = olc.weak_eps;
-    c["state"] = state_name(mdp, at);
-    c["bound"] = bounds::bcvbias(mdp.gamma, h, olc.weak_eps);
-    c["actual"] = worst;
-    c["in_scope"] = rewards_in_unit_interval(mdp);
+    c["eps"] = constant(hypotheses.weak_olc);
+    put_check(results::thm_bcvbias(a), instance.mdp, c);
+    c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(instance.mdp);
     return c;
   };
   return s;
@@ -92,20 +79,21 @@ Sweep bcvbiastight() {
     const int h = as_int(p.at("h"));
     const Rational gamma = p.at("gamma"), delta = p.at("delta");
     const bool flip = p.at("flip") == 1;
-    auto instance = constructions::thm_bcvbiastight<Rational>({h, !flip}, gamma, delta);
-    const auto& mdp = instance.mdp;
-    auto olc = open_loop_consistency(mdp, instance.data, h, {false});
-    auto vhat = behaviour_chunk_value(mdp, instance.data, h);
-    auto vac = cloned_chunk_policy_value(mdp, instance.data, h);
+    const auto instance = constructions::thm_bcvbiastight<Rational>({h, !flip}, gamma, delta);
+    const auto a = compute_facts(instance, {.chunks = false});
+    require_facts(a, {"olc", "Vhat_ac", "V_ac"});
+    const Rational eps = constant(results::thm_bcvbias_hypotheses(a).weak_olc);
     const int x0 = 0;
+    const auto& vac = a.v_ac;
+    const Rational vhat = a.vhat_ac.at(x0);
     if (!vac.exact_at(x0)) throw std::runtime_error("V_ac(X0) is an interval");
     Cells c;
-    c["eps"] = olc.weak_eps;
+    c["eps"] = eps;
     c["eps_stated"] = 2 * delta * (1 - delta);
-    c["eps_is_stated"] = olc.weak_eps == 2 * delta * (1 - delta);
-    c["bound"] = bounds::bcvbias(gamma, h, olc.weak_eps);
-    c["actual"] = flip ? vac.lo[x0] - vhat.at(x0) : vhat.at(x0) - vac.lo[x0];
-    c["in_scope"] = rewards_in_unit_interval(mdp);
+    c["eps_is_stated"] = eps == 2 * delta * (1 - delta);
+    c["bound"] = main_check(results::thm_bcvbias(a)).bound;
+    c["actual"] = flip ? vac.lo[x0] - vhat : vhat - vac.lo[x0];
+    c["in_scope"] = rewards_in_unit_interval(instance.mdp);
     return c;
   };
   return s;
@@ -136,32 +124,25 @@ Sweep corollary_vb() {
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
     auto instance = random::random_instance(seed, o);
     const auto& mdp = instance.mdp;
-    const int h = instance.h;
+    instance.data_star = single(optimal_component(mdp, optimal_values(mdp)));
+    const auto a = compute_facts(instance);
+    require_facts(a, {"V*_ac"});
+    const auto hypotheses = results::corollary_vb_hypotheses(a);
+    const auto row = results::corollary_vb(a);
     Cells c;
     describe(instance, c);
-    auto opt = optimal_values(mdp);
-    auto star = single(optimal_component(mdp, opt));
-    const bool optimal = !not_optimal_witness(mdp, star, h, opt);
-    auto olc = open_loop_consistency(mdp, star, h, {false});
-    auto cloned = cloned_chunk_policy_value(mdp, star, h);
-    auto best = optimal_chunk_value(mdp, h);
-    auto states = support_states(star);
-    Gap gap = worst_gap(opt.V, cloned, states);
+    const auto states = support_states(a.data_star.data);
     Rational star_gap(0);
-    bool chain = true;
-    for (int st : states) {
-      star_gap = std::max(star_gap, opt.V[static_cast<std::size_t>(st)] - best.V[static_cast<std::size_t>(st)]);
-      chain = chain && best.V[static_cast<std::size_t>(st)] >= cloned.hi[static_cast<std::size_t>(st)];
-    }
-    c["eps"] = olc.weak_eps;
-    c["optimal"] = optimal;
+    for (int st : states)
+      star_gap =
+          std::max(star_gap, a.optimal.V[static_cast<std::size_t>(st)] - a.v_star_ac.V[static_cast<std::size_t>(st)]);
+    c["eps"] = constant(hypotheses.star_weak_olc);
+    c["optimal"] = holds(hypotheses.star_optimal);
     c["gap_star_ac"] = star_gap;
-    c["chain"] = chain;
-    c["state"] = state_name(mdp, gap.state);
-    c["bound"] = bounds::corollary_vb(mdp.gamma, h, olc.weak_eps);
-    c["actual"] = gap.value;
-    c["in_scope"] = optimal && rewards_in_unit_interval(mdp);
-    c["note"] = interval_note(gap);
+    c["chain"] = row.checks.at(1).actual.hi <= 0;  // max over the states of V~_ac - V*_ac
+    put_check(row, mdp, c);
+    c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(mdp);
+    c["note"] = interval_note(a.v_tilde_ac, states);
     return c;
   };
   return s;
@@ -201,21 +182,22 @@ Sweep corollary_vbtight() {
   s.evaluate = [](const Point& p) {
     const int h = as_int(p.at("h"));
     const Rational gamma = p.at("gamma"), delta = p.at("delta");
-    auto instance = constructions::corollary_vbtight<Rational>(h, gamma, delta);
-    const auto& mdp = instance.mdp;
-    auto opt = optimal_values(mdp);
-    auto olc = open_loop_consistency(mdp, instance.data, h, {false});
-    auto best = optimal_chunk_value(mdp, h);
+    // D* is D (its one component is flagged optimal): the corollary clones the optimal data.
+    const auto instance = constructions::corollary_vbtight<Rational>(h, gamma, delta);
+    const auto a = compute_facts(instance);
+    require_facts(a, {"olc_star", "V*_ac"});
+    const auto hypotheses = results::corollary_vb_hypotheses(a);
+    const Rational eps = constant(hypotheses.star_weak_olc);
     const int x0 = 0;
     Cells c;
-    c["eps"] = olc.weak_eps;
-    c["eps_is_stated"] = olc.weak_eps == delta / 2;
-    c["optimal"] = !not_optimal_witness(mdp, instance.data, h, opt);
-    c["v_star"] = opt.V[x0];
-    c["v_star_ac"] = best.V[x0];
-    c["bound"] = bounds::corollary_vb(gamma, h, olc.weak_eps);
-    c["actual"] = opt.V[x0] - best.V[x0];
-    c["in_scope"] = rewards_in_unit_interval(mdp) && in_support(instance.data, x0);
+    c["eps"] = eps;
+    c["eps_is_stated"] = eps == delta / 2;
+    c["optimal"] = holds(hypotheses.star_optimal);
+    c["v_star"] = a.optimal.V[x0];
+    c["v_star_ac"] = a.v_star_ac.V[x0];
+    c["bound"] = main_check(results::corollary_vb(a)).bound;
+    c["actual"] = a.optimal.V[x0] - a.v_star_ac.V[x0];
+    c["in_scope"] = rewards_in_unit_interval(instance.mdp) && in_support(a.data_star.data, x0);
     return c;
   };
   return s;

@@ -4,15 +4,9 @@
 
 #include "constructions/prop_comparetight.hpp"
 #include "constructions/thm_optvartight.hpp"
+#include "properties/analysis.hpp"
 #include "properties/bounds.hpp"
-#include "properties/determinism.hpp"
-#include "properties/olc.hpp"
-#include "properties/open_loop_mix.hpp"
-#include "properties/shortcuts.hpp"
-#include "properties/suboptimality.hpp"
-#include "properties/variability.hpp"
 #include "reports/sweep_util.hpp"
-#include "solvers/chunk_values.hpp"
 
 namespace olc::reports::detail {
 
@@ -57,14 +51,16 @@ Sweep ddyn_con() {
   s.default_count = 40;
   s.default_seed = 401;
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
-    auto instance = near_deterministic(seed, o);
-    const auto& mdp = instance.mdp;
+    const auto instance = near_deterministic(seed, o);
+    const auto a = compute_facts(instance, {.chunks = false});
+    const auto hypotheses = results::thm_ddyn_con_hypotheses(a);
+    const auto row = results::thm_ddyn_con(a);
     Cells c;
     describe(instance, c);
-    const Rational eps = determinism(mdp).eps;
-    c["eps"] = eps;
-    c["bound"] = bounds::ddyn_con(instance.h, eps);
-    c["actual"] = open_loop_consistency(mdp, instance.data, instance.h, {false}).weak_eps;
+    c["eps"] = constant(hypotheses.determinism);
+    c["bound"] = main_check(row).bound;
+    c["actual"] = main_check(row).actual.hi;  // the weak eps_h of D
+    c["in_scope"] = hypotheses_hold(hypotheses);
     return c;
   };
   return s;
@@ -113,38 +109,36 @@ Sweep comparetight() {
     const Rational gamma = p.at("gamma");
     const Rational delta_tilde = p.at("dt_frac") * (gamma - power(gamma, n));
     const Rational sigma = p.at("sigma_frac") * delta_tilde / (1 - gamma);
-    auto instance = constructions::prop_comparetight<Rational>(n, h, gamma, delta_tilde, sigma);
-    const auto& mdp = instance.mdp;
-    const auto& star = *instance.data_star;
+    const auto instance = constructions::prop_comparetight<Rational>(n, h, gamma, delta_tilde, sigma);
+    const auto a = compute_facts(instance);
+    require_facts(a, {"V+_ac", "V+_n"});
+    // prop:comparetight's one hypothesis is delta~_n; D* optimal is the shared
+    // hypothesis of the results on D* (properties/results/common.hpp).
+    const Rational dt = constant(results::prop_comparetight(a).hypotheses.at(0));
+    const auto& star = a.data_star.data;
+    const auto& plus = a.v_plus_ac;
+    const auto& v_n = a.v_plus_n;
     const int x = 0;
-    auto opt = optimal_values(mdp);
-    auto sub = data_suboptimality(mdp, instance.data, n, opt.V, opt.Q);
-    auto fp = chunked_fixed_point(mdp, instance.data, h);
-    auto plus = chunk_policy_value(mdp, fp.best);
-    auto nstep = nstep_fixed_point(mdp, instance.data, n);
-    auto v_n = closed_loop_value(mdp, nstep.best);
     if (!plus.exact_at(x) || !v_n.exact_at(x)) throw std::runtime_error("V+_ac(X) or V+_n(X) is an interval");
     bool equal = true;
     for (int st : support_states(star))
-      equal =
-          equal && plus.exact_at(st) && plus.lo[static_cast<std::size_t>(st)] == opt.V[static_cast<std::size_t>(st)];
+      equal = equal && plus.exact_at(st) &&
+              plus.lo[static_cast<std::size_t>(st)] == a.optimal.V[static_cast<std::size_t>(st)];
     Cells c;
     c["delta_tilde"] = delta_tilde;
     c["sigma"] = sigma;
-    c["delta_tilde_n"] = sub.delta_tilde;
-    c["delta_is_stated"] = sub.delta_tilde == delta_tilde;
-    c["optimal"] = !not_optimal_witness(mdp, star, std::max(h, n), opt);
-    c["covers"] = pair_support_contains(mdp, instance.data, star);
+    c["delta_tilde_n"] = dt;
+    c["delta_is_stated"] = dt == delta_tilde;
+    c["optimal"] = holds(results::star_optimal(a));
+    c["covers"] = pair_support_contains(instance.mdp, instance.data, star);
     c["v_star_is_v_plus"] = equal;
-    c["bound"] = bounds::comparetight(gamma, sub.delta_tilde, sigma);
+    c["bound"] = bounds::comparetight(gamma, dt, sigma);
     c["actual"] = plus.lo[x] - v_n.lo[x];
-    c["in_scope"] = rewards_in_unit_interval(mdp);
+    c["in_scope"] = rewards_in_unit_interval(instance.mdp);
     return c;
   };
   return s;
 }
-
-using bounds::optvar_corrected;
 
 Sweep optvar() {
   Sweep s;
@@ -179,34 +173,29 @@ Sweep optvar() {
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
     auto instance = random::random_instance(seed, o);
     const auto& mdp = instance.mdp;
-    const int h = instance.h;
-    auto opt = optimal_values(mdp);
     std::mt19937_64 rng(seed * 0x2545F4914F6CDD1Dull + 5);
     const Rational weights[] = {Rational(3, 4), Rational(1, 2), Rational(1, 4)};
     const Rational w = weights[std::uniform_int_distribution<int>(0, 2)(rng)];
-    auto star = single(optimal_component(mdp, opt));
+    auto star = single(optimal_component(mdp, optimal_values(mdp)));
     instance.data = mix_with(instance.data, star.components[0], w);
+    // D* of thm:optvar: D's component flagged optimal (properties/results/thm_optvar.hpp).
+    const auto a = compute_facts(instance);
+    const auto hypotheses = results::thm_optvar_hypotheses(a);
+    const auto row = results::thm_optvar(a);
+    const Rational theta_l = constant(hypotheses.local_variability), theta_g = constant(hypotheses.global_variability);
+    const Rational corrected = main_check(row).bound;  // the module checks the corrected statement
     Cells c;
     describe(instance, c);
-    auto local = local_variability(mdp, instance.data, h, opt.V);
-    auto global = global_variability(mdp, instance.data, h, opt.V);
-    auto fp = chunked_fixed_point(mdp, instance.data, h);
-    auto bullet = closed_loop_value(mdp, first_actions(fp.best));
-    Gap gap = worst_gap(opt.V, bullet, support_states(star));
-    const Rational corrected = optvar_corrected(mdp.gamma, h, local.theta, global.theta);
-    const bool optimal = !not_optimal_witness(mdp, star, h, opt);
+    put_check(row, mdp, c);
     c["weight_star"] = w;
-    c["theta_L"] = local.theta;
-    c["theta_G"] = global.theta;
-    c["optimal"] = optimal;
+    c["theta_L"] = theta_l;
+    c["theta_G"] = theta_g;
+    c["optimal"] = holds(hypotheses.star_optimal);
     c["corrected"] = corrected;
-    c["corrected_holds"] = gap.value <= corrected;
-    c["state"] = state_name(mdp, gap.state);
-    c["bound"] = bounds::optvar(mdp.gamma, h, local.theta, global.theta);
-    c["actual"] = gap.value;
-    c["in_scope"] = optimal && support_states(star).size() == static_cast<std::size_t>(mdp.num_states()) &&
-                    rewards_in_unit_interval(mdp);
-    c["note"] = interval_note(gap);
+    c["corrected_holds"] = main_check(row).actual.hi <= corrected;
+    c["bound"] = bounds::optvar(mdp.gamma, instance.h, theta_l, theta_g);  // as printed
+    c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(mdp);
+    c["note"] = interval_note(a.v_bullet, support_states(a.flagged));
     return c;
   };
   return s;
@@ -264,32 +253,30 @@ Sweep optvartight() {
     q.theta_global = p.at("thG_frac") * top;
     q.c = p.at("c_frac") * (g - G) / (4 * (1 - G));
     q.sigma = p.at("sigma_frac") * std::min(q.theta_local, q.theta_global) / (1 - g);
-    auto instance = constructions::thm_optvartight(q);
-    const auto& mdp = instance.mdp;
+    const auto instance = constructions::thm_optvartight(q);
+    const auto a = compute_facts(instance);
+    require_facts(a, {"V+_ac", "V-bullet", "theta_G"});
+    // D* = the component flagged optimal (properties/results/thm_optvar.hpp).
+    const auto hypotheses = results::thm_optvar_hypotheses(a);
+    const Rational theta_l = constant(hypotheses.local_variability), theta_g = constant(hypotheses.global_variability);
     const int h = q.h, x = 0;
-    DataDistribution<Rational> star;
-    for (const auto& comp : instance.data.components)
-      if (comp.optimal) star.components.push_back(comp), star.components.back().weight = 1;
-    auto opt = optimal_values(mdp);
-    auto local = local_variability(mdp, instance.data, h, opt.V);
-    auto global = global_variability(mdp, instance.data, h, opt.V);
-    auto fp = chunked_fixed_point(mdp, instance.data, h);
-    auto bullet = closed_loop_value(mdp, first_actions(fp.best));
-    auto plus = chunk_policy_value(mdp, fp.best);
+    const auto& V = a.optimal.V;
+    const auto& bullet = a.v_bullet;
+    const auto& plus = a.v_plus_ac;
     if (!bullet.exact_at(x) || !plus.exact_at(x)) throw std::runtime_error("V-bullet(X) or V+_ac(X) is an interval");
-    const Rational bound = bounds::optvar(g, h, local.theta, global.theta);
+    const Rational bound = bounds::optvar(g, h, theta_l, theta_g);
     Cells c;
-    c["theta_L"] = local.theta;
-    c["theta_G"] = global.theta;
-    c["thetas_are_stated"] = local.theta == q.theta_local && global.theta == q.theta_global;
-    c["optimal"] = star.components.size() == 1 && !not_optimal_witness(mdp, star, h, opt);
+    c["theta_L"] = theta_l;
+    c["theta_G"] = theta_g;
+    c["thetas_are_stated"] = theta_l == q.theta_local && theta_g == q.theta_global;
+    c["optimal"] = holds(hypotheses.star_optimal);
     c["sigma"] = q.sigma;
-    c["ac_gap"] = opt.V[x] - plus.lo[x];
-    c["ac_gap_holds"] = opt.V[x] - plus.lo[x] >= q.c / (1 - g);
+    c["ac_gap"] = V[x] - plus.lo[x];
+    c["ac_gap_holds"] = V[x] - plus.lo[x] >= q.c / (1 - g);
     c["bound"] = bound;
     c["target"] = bound - q.sigma;
-    c["actual"] = opt.V[x] - bullet.lo[x];
-    c["in_scope"] = rewards_in_unit_interval(mdp) && in_support(star, x);
+    c["actual"] = V[x] - bullet.lo[x];
+    c["in_scope"] = rewards_in_unit_interval(instance.mdp) && in_support(a.flagged, x);
     return c;
   };
   return s;
@@ -327,8 +314,7 @@ Sweep ssf_bound() {
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
     auto instance = random::random_instance(seed, o);
     const auto& mdp = instance.mdp;
-    const int h = instance.h, S = mdp.num_states(), A = mdp.num_actions();
-    auto opt = optimal_values(mdp);
+    const int S = mdp.num_states(), A = mdp.num_actions();
     std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 13);
     auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
     const Rational betas[] = {Rational(1, 2), Rational(3, 4), Rational(9, 10)};
@@ -349,30 +335,24 @@ Sweep ssf_bound() {
       }
     }
     open.behaviour = std::move(chunks);
-    auto star = optimal_component(mdp, opt);
+    auto star = optimal_component(mdp, optimal_values(mdp));
     star.weight = beta;
     instance.data.components = {star, open};
     for (std::size_t i = 0; i < instance.data.components.size(); ++i)
       instance.data.components[i].json_path = "data.components[" + std::to_string(i) + "]";
+    // D* and D°: the components flagged optimal and open_loop (properties/results/thm_ssf_bound.hpp).
+    const auto a = compute_facts(instance);
+    const auto hypotheses = results::thm_ssf_bound_hypotheses(a);
     Cells c;
     describe(instance, c);
-    auto mix = open_loop_mix(mdp, instance.data, h);
-    const Rational theta = stochastic_shortcuts(mdp, h, opt.V, true).theta;
-    const bool optimal = mix.decomposable && !not_optimal_witness(mdp, mix.star, h, opt);
-    const bool open_olc = mix.decomposable && open_loop_consistency(mdp, mix.open_loop, h).strong_eps == 0;
-    auto fp = chunked_fixed_point(mdp, instance.data, h);
-    auto bullet = closed_loop_value(mdp, first_actions(fp.best));
-    Gap gap = worst_gap(opt.V, bullet, support_states(mix.star));
     c["beta"] = beta;
-    c["alpha"] = mix.alpha;
-    c["theta"] = theta;
-    c["optimal"] = optimal;
-    c["open_loop_olc"] = open_olc;
-    c["state"] = state_name(mdp, gap.state);
-    c["bound"] = bounds::ssf_bound(mdp.gamma, h, mix.alpha, theta);
-    c["actual"] = gap.value;
-    c["in_scope"] = optimal && open_olc && mix.beta_constant && rewards_in_unit_interval(mdp);
-    c["note"] = interval_note(gap);
+    c["alpha"] = constant(hypotheses.alpha);
+    c["theta"] = constant(hypotheses.shortcuts);
+    c["optimal"] = holds(hypotheses.star_optimal);
+    c["open_loop_olc"] = holds(hypotheses.open_loop_consistent);
+    put_check(results::thm_ssf_bound(a), mdp, c);
+    c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(mdp);
+    c["note"] = interval_note(a.v_bullet, support_states(a.open_loop_mix.star));
     return c;
   };
   return s;

@@ -4,26 +4,21 @@
 
 #include "constructions/thm_lottery.hpp"
 #include "constructions/thm_suboptactight.hpp"
+#include "properties/analysis.hpp"
 #include "properties/bounds.hpp"
-#include "properties/olc.hpp"
-#include "properties/suboptimality.hpp"
 #include "reports/sweep_util.hpp"
-#include "solvers/chunk_values.hpp"
 
 namespace olc::reports::detail {
 
 namespace {
 
-// D* = an optimal policy from every state; D = w* D* + (1 - w*) (the random
-// instance's data), w* drawn from `weights` by the seed (w* > 0: supp(D)
-// contains supp(D*), which is then checked on the chunk trees).
+// D* = an optimal policy from every state, the instance's data_star; D = w* D*
+// + (1 - w*) (the random instance's data), w* drawn from `weights` by the seed
+// (w* > 0: supp(D) contains supp(D*), which the modules then check on the
+// chunk trees).
 struct StrongFamily {
   Instance<Rational> instance;
-  OptimalValues<Rational> opt;
-  DataDistribution<Rational> star, data;
   Rational weight_star;
-  Rational eps_data, eps_star;
-  bool optimal = false, covers = false, covers_states = false;
 };
 
 const std::vector<Rational> mixed_weights{Rational(1), Rational(3, 4), Rational(1, 2), Rational(1, 4)};
@@ -32,20 +27,11 @@ StrongFamily strong_family(std::uint64_t seed, const random::RandomInstanceOptio
                            const std::vector<Rational>& weights = mixed_weights) {
   StrongFamily f;
   f.instance = random::random_instance(seed, o);
-  const auto& mdp = f.instance.mdp;
-  const int h = f.instance.h;
-  f.opt = optimal_values(mdp);
-  f.star = single(optimal_component(mdp, f.opt));
+  auto star = single(optimal_component(f.instance.mdp, optimal_values(f.instance.mdp)));
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 7);
   f.weight_star = weights[std::uniform_int_distribution<std::size_t>(0, weights.size() - 1)(rng)];
-  f.data = mix_with(f.instance.data, f.star.components[0], f.weight_star);
-  f.instance.data = f.data;
-  f.instance.data_star = f.star;
-  f.optimal = !not_optimal_witness(mdp, f.star, h, f.opt);
-  f.covers = !chunk_support_gap(mdp, f.data, f.star, h);
-  f.covers_states = !state_support_gap(mdp, f.data, f.star);
-  f.eps_data = open_loop_consistency(mdp, f.data, h).strong_eps;
-  f.eps_star = open_loop_consistency(mdp, f.star, h).strong_eps;
+  f.instance.data = mix_with(f.instance.data, star.components[0], f.weight_star);
+  f.instance.data_star = std::move(star);
   return f;
 }
 
@@ -61,15 +47,15 @@ std::vector<ColumnSpec> strong_columns() {
   return out;
 }
 
-void describe(const StrongFamily& f, Cells& c) {
+// The columns of strong_columns, from thm:suboptact's hypotheses as its module computes them.
+void describe(const StrongFamily& f, const results::ThmSuboptactHypotheses<Rational>& h, Cells& c) {
   detail::describe(f.instance, c);
   c["weight_star"] = f.weight_star;
-  c["eps_D"] = f.eps_data;
-  c["eps_Dstar"] = f.eps_star;
-  c["eps"] = std::max(f.eps_data, f.eps_star);
-  c["optimal"] = f.optimal;
-  c["covers"] = f.covers;
-  c["in_scope"] = f.optimal && f.covers && rewards_in_unit_interval(f.instance.mdp);
+  c["eps_D"] = constant(h.data_strong_olc);
+  c["eps_Dstar"] = constant(h.star_strong_olc);
+  c["eps"] = h.eps;
+  c["optimal"] = holds(h.star_optimal);
+  c["covers"] = holds(h.chunk_support);
 }
 
 const char* strong_notes =
@@ -95,18 +81,14 @@ Sweep suboptact() {
   s.default_count = 30;
   s.default_seed = 201;
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
-    auto f = strong_family(seed, o);
-    const auto& mdp = f.instance.mdp;
-    const int h = f.instance.h;
+    const auto f = strong_family(seed, o);
+    const auto a = compute_facts(f.instance);
+    const auto hypotheses = results::thm_suboptact_hypotheses(a);
     Cells c;
-    describe(f, c);
-    auto fp = chunked_fixed_point(mdp, f.data, h);
-    auto plus = chunk_policy_value(mdp, fp.best);
-    Gap gap = worst_gap(f.opt.V, plus, support_states(f.star));
-    c["state"] = state_name(mdp, gap.state);
-    c["bound"] = bounds::suboptact(mdp.gamma, h, std::max(f.eps_data, f.eps_star));
-    c["actual"] = gap.value;
-    c["note"] = interval_note(gap);
+    describe(f, hypotheses, c);
+    put_check(results::thm_suboptact(a), f.instance.mdp, c);
+    c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(f.instance.mdp);
+    c["note"] = interval_note(a.v_plus_ac, support_states(a.data_star.data));
     return c;
   };
   return s;
@@ -129,18 +111,14 @@ Sweep suboptdqc() {
   s.default_count = 30;
   s.default_seed = 201;
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
-    auto f = strong_family(seed, o);
-    const auto& mdp = f.instance.mdp;
-    const int h = f.instance.h;
+    const auto f = strong_family(seed, o);
+    const auto a = compute_facts(f.instance);
+    const auto hypotheses = results::thm_suboptdqc_hypotheses(a);
     Cells c;
-    describe(f, c);
-    auto fp = chunked_fixed_point(mdp, f.data, h);
-    auto bullet = closed_loop_value(mdp, first_actions(fp.best));
-    Gap gap = worst_gap(f.opt.V, bullet, support_states(f.star));
-    c["state"] = state_name(mdp, gap.state);
-    c["bound"] = bounds::suboptdqc(mdp.gamma, h, std::max(f.eps_data, f.eps_star));
-    c["actual"] = gap.value;
-    c["note"] = interval_note(gap);
+    describe(f, hypotheses.suboptact, c);
+    put_check(results::thm_suboptdqc(a), f.instance.mdp, c);
+    c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(f.instance.mdp);
+    c["note"] = interval_note(a.v_bullet, support_states(a.data_star.data));
     return c;
   };
   return s;
@@ -184,28 +162,28 @@ Sweep lottery() {
   s.evaluate = [](const Point& p) {
     const int h = as_int(p.at("h"));
     const Rational gamma = p.at("gamma"), eps = p.at("eps"), cc = p.at("c");
-    auto instance = constructions::thm_lottery<Rational>({h, true}, gamma, eps, cc);
-    const auto& mdp = instance.mdp;
-    const auto& star = *instance.data_star;
-    const int a = 0;
-    auto opt = optimal_values(mdp);
-    auto olc = open_loop_consistency(mdp, instance.data, h, {false});
-    auto fp = chunked_fixed_point(mdp, instance.data, h);
-    auto plus = chunk_policy_value(mdp, fp.best);
-    auto best = optimal_chunk_value(mdp, h);
-    if (!plus.exact_at(a)) throw std::runtime_error("V+_ac(A) is an interval");
+    const auto instance = constructions::thm_lottery<Rational>({h, true}, gamma, eps, cc);
+    const auto a = compute_facts(instance);
+    require_facts(a, {"olc", "V+_ac", "V*_ac", "chunk_support"});
+    // thm:lottery's row states weak OLC of D and the chunk supports; D* optimal
+    // is the shared hypothesis of the results on D* (properties/results/common.hpp).
+    const Rational eps_weak = constant(results::olc_constant("D", false, a.olc, a));
+    const auto& V = a.optimal.V;
+    const auto& plus = a.v_plus_ac;
+    const int at = 0;  // A
+    if (!plus.exact_at(at)) throw std::runtime_error("V+_ac(A) is an interval");
     Cells c;
-    c["eps_weak"] = olc.weak_eps;
-    c["eps_is_stated"] = olc.weak_eps == eps;
-    c["optimal"] = !not_optimal_witness(mdp, star, h, opt);
-    c["covers"] = !chunk_support_gap(mdp, instance.data, star, h);
-    c["v_star"] = opt.V[a];
-    c["v_star_ac"] = best.V[a];
-    c["v_plus"] = plus.lo[a];
-    c["equal_gaps"] = opt.V[a] == best.V[a];
+    c["eps_weak"] = eps_weak;
+    c["eps_is_stated"] = eps_weak == eps;
+    c["optimal"] = holds(results::star_optimal(a));
+    c["covers"] = holds(results::chunk_support(a));
+    c["v_star"] = V[at];
+    c["v_star_ac"] = a.v_star_ac.V[at];
+    c["v_plus"] = plus.lo[at];
+    c["equal_gaps"] = V[at] == a.v_star_ac.V[at];
     c["bound"] = bounds::lottery(gamma, cc);
-    c["actual"] = opt.V[a] - plus.lo[a];
-    c["in_scope"] = rewards_in_unit_interval(mdp) && in_support(star, a);
+    c["actual"] = V[at] - plus.lo[at];
+    c["in_scope"] = rewards_in_unit_interval(instance.mdp) && in_support(a.data_star.data, at);
     return c;
   };
   return s;
@@ -263,17 +241,16 @@ Sweep suboptactight() {
     const Rational c3 = eps / 4, c4 = c1 + p.at("c4_frac") * (eps - c1);
     constructions::SuboptactTightParameters params;
     params.h = h;
-    auto instance = constructions::thm_suboptactight<Rational>(params, gamma, eps, c1, c2, c3, c4, p.at("varrho"));
-    const auto& mdp = instance.mdp;
-    const auto& star = *instance.data_star;
+    const auto instance =
+        constructions::thm_suboptactight<Rational>(params, gamma, eps, c1, c2, c3, c4, p.at("varrho"));
+    const auto a = compute_facts(instance);
+    require_facts(a, {"olc", "olc_star", "V+_ac", "chunk_support"});
+    const auto hypotheses = results::thm_suboptact_hypotheses(a);
     const int x0 = 0;
-    auto opt = optimal_values(mdp);
-    const Rational eps_d = open_loop_consistency(mdp, instance.data, h).strong_eps;
-    const Rational eps_star = open_loop_consistency(mdp, star, h).strong_eps;
-    auto fp = chunked_fixed_point(mdp, instance.data, h);
-    auto plus = chunk_policy_value(mdp, fp.best);
+    const Rational eps_d = constant(hypotheses.data_strong_olc), eps_star = constant(hypotheses.star_strong_olc);
+    const auto& plus = a.v_plus_ac;
     if (!plus.exact_at(x0)) throw std::runtime_error("V+_ac(X0) is an interval");
-    const Rational e = std::max(eps_d, eps_star), closed = bounds::suboptactight(gamma, h, e, c1, c2);
+    const Rational closed = bounds::suboptactight(gamma, h, hypotheses.eps, c1, c2);
     // Errata E4: the closed form needs a Y-chain deficit d <= 1.
     const bool attains = constructions::suboptactight_y_deficit(gamma, h, eps, c1, c2) <= 1;
     const Rational lap = (gamma - power(gamma, h)) / (one - gamma);
@@ -285,13 +262,13 @@ Sweep suboptactight() {
     c["eps_D"] = eps_d;
     c["eps_Dstar"] = eps_star;
     c["eps_is_stated"] = eps_d == eps && eps_star == eps;
-    c["optimal"] = !not_optimal_witness(mdp, star, h, opt);
-    c["covers"] = !chunk_support_gap(mdp, instance.data, star, h);
+    c["optimal"] = holds(hypotheses.star_optimal);
+    c["covers"] = holds(hypotheses.chunk_support);
     c["attains"] = attains;
     c["bound"] = closed;
     c["target"] = attains ? closed : attained;
-    c["actual"] = opt.V[x0] - plus.lo[x0];
-    c["in_scope"] = rewards_in_unit_interval(mdp);
+    c["actual"] = a.optimal.V[x0] - plus.lo[x0];
+    c["in_scope"] = rewards_in_unit_interval(instance.mdp);
     return c;
   };
   return s;
@@ -333,42 +310,36 @@ Sweep compare() {
   s.default_count = 30;
   s.default_seed = 301;
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
-    auto f = strong_family(seed, o, {Rational(1), Rational(1, 2), Rational(1, 4), Rational(0)});
+    const auto f = strong_family(seed, o, {Rational(1), Rational(1, 2), Rational(1, 4), Rational(0)});
     const auto& mdp = f.instance.mdp;
     const int h = f.instance.h, n = f.instance.n;
+    const auto a = compute_facts(f.instance);
+    // The corrected statement (properties/results/thm_compare.hpp): thm:suboptact's
+    // hypotheses, n > 1 and delta_n; bound at eps = max(eps_D, eps_D*).
+    const auto hypotheses = results::thm_compare_hypotheses(a);
+    const auto& suboptact = hypotheses.suboptact;
+    const auto row = results::thm_compare(a);
+    const Rational eps_d = constant(suboptact.data_strong_olc), delta = constant(hypotheses.suboptimality);
+    const bool covers_states = !a.state_support_gap;
     Cells c;
     detail::describe(f.instance, c);
-    auto sub = data_suboptimality(mdp, f.data, n, f.opt.V, f.opt.Q);
-    auto fp = chunked_fixed_point(mdp, f.data, h);
-    auto plus = chunk_policy_value(mdp, fp.best);
-    auto nstep = nstep_fixed_point(mdp, f.data, n);
-    Rational worst(0);
-    int at = -1;
-    for (int st : support_states(f.star)) {
-      Rational d = plus.lo[static_cast<std::size_t>(st)] - nstep.V.at(st);
-      if (at < 0 || d < worst) worst = d, at = st;
-    }
     c["n"] = static_cast<long long>(n);
     c["weight_star"] = f.weight_star;
-    c["eps_D"] = f.eps_data;
-    c["eps_Dstar"] = f.eps_star;
-    c["delta_n"] = sub.delta;
-    c["optimal"] = f.optimal;
-    c["covers_states"] = f.covers_states;
-    c["covers"] = f.covers;
-    c["state"] = state_name(mdp, at);
-    // The proof goes through thm:suboptact: in scope, D* is optimal and strongly
-    // eps-OLC and D covers its chunks, eps = max(eps_D, eps_D*). With the
-    // statement's own hypotheses only (eps_D, state support), stated_holds.
-    const Rational stated = bounds::compare(mdp.gamma, h, n, f.eps_data, sub.delta);
+    c["eps_D"] = eps_d;
+    c["eps_Dstar"] = constant(suboptact.star_strong_olc);
+    c["delta_n"] = delta;
+    c["optimal"] = holds(suboptact.star_optimal);
+    c["covers_states"] = covers_states;
+    c["covers"] = holds(suboptact.chunk_support);
+    put_check(row, mdp, c);
+    // With the statement's own hypotheses only (eps_D, state support), stated_holds.
+    const Rational worst = main_check(row).actual.lo, stated = bounds::compare(mdp.gamma, h, n, eps_d, delta);
     c["bound_stated"] = stated;
     c["stated_holds"] = worst >= stated;
-    if (f.covers_states && worst < stated)
+    if (covers_states && worst < stated)
       c["note"] = std::string("violates the statement as written (its own hypotheses hold: D strongly eps_D-OLC, ") +
                   "supp(P_D(s_t)) contains supp(P_D*(s_t)))";
-    c["bound"] = bounds::compare(mdp.gamma, h, n, std::max(f.eps_data, f.eps_star), sub.delta);
-    c["actual"] = worst;
-    c["in_scope"] = f.optimal && f.covers_states && f.covers && rewards_in_unit_interval(mdp);
+    c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(mdp);
     return c;
   };
   return s;

@@ -1,10 +1,11 @@
 // thm:optvartight: the castle + flower (constructions/thm_optvartight.hpp)
 // over a grid covering both cases (theta_L >= theta_G and theta_L < theta_G),
 // h in {2, 3, 4, 6}, several gamma, theta up to (gamma - gamma^h)/(4(1 - gamma)),
-// c and sigma. Every hypothesis of thm:optvar is computed by the kernel: the
-// decomposition into D*, D♢, D△ (weights, each a Markov behaviour obeying T),
-// D* optimal, local variability of every component <= theta_L, global
-// variability of D <= theta_G (both attained: = theta_L, = theta_G). Then
+// c and sigma. Every hypothesis of thm:optvar is computed on the instance: the
+// decomposition into D*, D♢, D△ (weights, each a Markov behaviour obeying T)
+// asserted here; D* optimal, local variability of every component <= theta_L,
+// global variability of D <= theta_G (both attained: = theta_L, = theta_G) as
+// the module computes them (properties/results/thm_optvar.hpp). Then
 //   V*(X) - V-bullet(X) == bounds::optvar(gamma, h, theta_L, theta_G) - sigma (exactly),
 //   V*(X) - V+_ac(X) >= c / (1 - gamma).
 // The theorem's parameter range is wider than rewards in [0, 1] allow: where
@@ -61,7 +62,7 @@ Outcome check(const OptvarTightParameters<Rational>& p, const std::string& where
   EXPECT_LT(in.delta2, 1);
   auto m = test::measure_optvar(instance);
   o.unit = m.rewards_unit;
-  EXPECT_FALSE(m.star_not_optimal) << *m.star_not_optimal;
+  EXPECT_TRUE(m.star_optimal()) << m.hypotheses.star_optimal.witness;
   EXPECT_EQ(m.star_support, (std::vector<int>{0, 1}));  // X, Y
   // Local: every component, including D*, at most theta_L (attained by D△ at (X, 2)).
   for (std::size_t i = 0; i < m.local.per_component.size(); ++i) EXPECT_LE(m.local.per_component[i], p.theta_local);

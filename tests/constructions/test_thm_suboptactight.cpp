@@ -1,7 +1,8 @@
 // thm:suboptactight: the (2h+4)-state construction (constructions/
-// thm_suboptactight.hpp), rebuilt over a parameter grid; every hypothesis and
-// every intermediate claim of proof:suboptactight computed by the kernel and
-// asserted exactly. Errata E1-E4 and F1-F2 in reports/errata/thm_suboptactight.md.
+// thm_suboptactight.hpp), rebuilt over a parameter grid; every hypothesis (the
+// module's, properties/results/thm_suboptact.hpp) and every intermediate claim
+// of proof:suboptactight computed by the kernel and asserted exactly. Errata
+// E1-E4 and F1-F2 in reports/errata/thm_suboptactight.md.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -58,14 +59,15 @@ Outcome check_cell(const Cell& c, bool deficit_at_x0) {
   const R one(1), H = one / (one - c.gamma);
   const R g = c.gamma, e = c.eps;
 
-  // Hypotheses, computed.
+  // Hypotheses, computed by the module.
   auto opt = optimal_values(mdp);
-  auto hyp = test::chunked::hypotheses(instance, *instance.data_star, opt);
-  EXPECT_EQ(hyp.data_olc.strong_eps, e) << "D strongly eps-OLC";
-  EXPECT_EQ(hyp.star_olc.strong_eps, e) << "D* strongly eps-OLC";
+  const auto hyp = results::thm_suboptact_hypotheses(test::chunked::chunked_facts(instance));
+  EXPECT_EQ(*hyp.data_strong_olc.constant, e) << "D strongly eps-OLC";
+  EXPECT_EQ(*hyp.star_strong_olc.constant, e) << "D* strongly eps-OLC";
   EXPECT_EQ(hyp.eps, e);
-  EXPECT_FALSE(hyp.chunk_gap) << *hyp.chunk_gap;
-  EXPECT_FALSE(hyp.star_not_optimal) << *hyp.star_not_optimal;
+  EXPECT_EQ(hyp.chunk_support.holds, Truth::yes) << hyp.chunk_support.witness;
+  EXPECT_EQ(hyp.star_optimal.holds, Truth::yes) << hyp.star_optimal.witness;
+  EXPECT_EQ(all_hold(hyp.list()), Truth::yes);
   EXPECT_TRUE(support_states(*instance.data_star) == std::vector<int>({X0, SuboptactTightStates{h}.g()}));
 
   const auto star = chunk(h, 0, 0), diamond = chunk(h, 0, 1), bullet = chunk(h, 0, 2), triangle = chunk(h, 1, 1),
@@ -215,12 +217,13 @@ TEST(SuboptactTight, AsWrittenTopBranchDStarIsNotStronglyOlc) {
     auto instance =
         constructions::thm_suboptactight<R>(p, R(1, 2), eps, R(1, 40), R(1, 100), R(1, 40), R(1, 20), R(1, 2));
     auto opt = optimal_values(instance.mdp);
-    auto hyp = test::chunked::hypotheses(instance, *instance.data_star, opt);
-    EXPECT_FALSE(hyp.star_not_optimal);
-    EXPECT_EQ(hyp.data_olc.strong_eps, eps);
-    EXPECT_EQ(hyp.star_olc.strong_eps, R(1) - eps);
-    EXPECT_EQ(hyp.star_olc.per_state.at(0).strong_chunk, chunk(h, 0, 1));
-    EXPECT_EQ(hyp.star_olc.per_state.at(0).strong_step, 1);
+    const auto a = test::chunked::chunked_facts(instance);
+    const auto hyp = results::thm_suboptact_hypotheses(a);
+    EXPECT_EQ(hyp.star_optimal.holds, Truth::yes) << hyp.star_optimal.witness;
+    EXPECT_EQ(*hyp.data_strong_olc.constant, eps);
+    EXPECT_EQ(*hyp.star_strong_olc.constant, R(1) - eps);
+    EXPECT_EQ(a.olc_star.per_state.at(0).strong_chunk, chunk(h, 0, 1));  // where the module's eps is attained
+    EXPECT_EQ(a.olc_star.per_state.at(0).strong_step, 1);
     // No optimal policy may play a = 1 at X1 there, so no split can repair it.
     EXPECT_EQ(opt.greedy[1], std::vector<int>{0});
   }
@@ -236,8 +239,7 @@ TEST(SuboptactTight, DStarSplitMustBeOneHalf) {
     const R eps(1, 10);
     auto instance = constructions::thm_suboptactight<R>(p, R(1, 2), eps, R(1, 40), R(1, 100), R(1, 40), R(1, 20),
                                                         R(1, 2), internals);
-    auto opt = optimal_values(instance.mdp);
-    EXPECT_GT(test::chunked::hypotheses(instance, *instance.data_star, opt).star_olc.strong_eps, eps);
+    EXPECT_GT(*results::thm_suboptact_hypotheses(test::chunked::chunked_facts(instance)).star_strong_olc.constant, eps);
   }
 }
 
@@ -251,10 +253,9 @@ TEST(SuboptactTight, AsWrittenVarthetaBreaksStrongOlc) {
     const R eps(1, 10);
     auto instance =
         constructions::thm_suboptactight<R>(p, R(1, 2), eps, R(1, 40), R(1, 100), R(1, 40), R(1, 20), R(1, 2));
-    auto opt = optimal_values(instance.mdp);
-    auto hyp = test::chunked::hypotheses(instance, *instance.data_star, opt);
-    EXPECT_GT(hyp.data_olc.strong_eps, eps);
-    EXPECT_EQ(hyp.data_olc.per_state.at(0).strong_chunk, chunk(h, 1, 1));
+    const auto a = test::chunked::chunked_facts(instance);
+    EXPECT_GT(*results::thm_suboptact_hypotheses(a).data_strong_olc.constant, eps);
+    EXPECT_EQ(a.olc.per_state.at(0).strong_chunk, chunk(h, 1, 1));
   }
 }
 

@@ -1,11 +1,14 @@
 // thm:compare: V+_ac(s_t) - Vhat+_n(s_t) >= delta_n/(1-gamma^n) - (bound of
-// thm:suboptact) for s_t in supp(P_D*(s_t)). Hypotheses computed: D strongly
-// eps-OLC, delta_n (def:suboptdata) from Q*, V* and P_D(. | s_t, a_t),
-// supp(P_D(s_t)) >= supp(P_D*(s_t)); the proof goes through thm:suboptact, so
-// D* optimal and strongly eps-OLC and the chunk-support inclusion are computed
-// too, and eps is the larger of the two strong eps. V+_ac is the worst end of
-// its interval. Reported ratio: (delta_n/(1-gamma^n) - (V+_ac - Vhat+_n)) over
-// the thm:suboptact bound, which the statement says is at most 1.
+// thm:suboptact) for s_t in supp(P_D*(s_t)). The hypotheses are the module's
+// (properties/results/thm_compare.hpp, the corrected statement): the proof
+// goes through thm:suboptact, so D and D* strongly eps-OLC, D* optimal and the
+// chunk-support inclusion, eps the larger of the two strong eps; n > 1 and
+// delta_n (def:suboptdata). The statement as written asks D strongly OLC and
+// supp(P_D(s_t)) >= supp(P_D*(s_t)) (the analysis's state_support_gap); its
+// failures there are counted. The suite's own delta_n (from Q*, V* and
+// P_D(. | s_t, a_t)) is checked against the module's. V+_ac is the worst end
+// of its interval. Reported ratio: (delta_n/(1-gamma^n) - (V+_ac - Vhat+_n))
+// over the thm:suboptact bound, which the statement says is at most 1.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -35,22 +38,26 @@ struct Result {
 Result evaluate(const Instance<R>& instance, const DataDistribution<R>& star, const OptimalValues<R>& opt,
                 const std::string& what) {
   Result out;
-  auto hyp = hypotheses(instance, star, opt);
+  const auto with_data_star = with_star(instance, star);
+  const auto a = chunked_facts(with_data_star);
+  const auto hyp = results::thm_compare_hypotheses(a);
+  const auto& suboptact = hyp.suboptact;
   const auto& mdp = instance.mdp;
   const int h = instance.h, n = instance.n;
-  if (hyp.state_gap) return out;
+  if (a.state_support_gap) return out;
   out.stated_scope = true;
   auto fp = chunked_fixed_point(mdp, instance.data, h);
   auto vplus = chunk_policy_value(mdp, fp.best);
   auto nstep = nstep_fixed_point(mdp, instance.data, n);
   const R dn = delta_n(mdp, instance.data, n, opt);
   out.positive_delta = dn > 0;
-  // Two independent computations of def:suboptdata agree.
+  // Two independent computations of def:suboptdata agree, and the module's delta_n is it.
   EXPECT_EQ(dn, data_suboptimality(mdp, instance.data, n, opt.V, opt.Q).delta) << what;
-  const R stated_bound = bounds::compare(mdp.gamma, h, n, hyp.data_olc.strong_eps, dn);
-  const R bound = bounds::compare(mdp.gamma, h, n, hyp.eps, dn);
-  const R subopt = bounds::suboptact(mdp.gamma, h, hyp.eps);
-  out.in_scope = hyp.in_scope_suboptact();
+  EXPECT_EQ(dn, *hyp.suboptimality.constant) << what;
+  const R stated_bound = bounds::compare(mdp.gamma, h, n, *suboptact.data_strong_olc.constant, dn);
+  const R bound = bounds::compare(mdp.gamma, h, n, suboptact.eps, dn);
+  const R subopt = bounds::suboptact(mdp.gamma, h, suboptact.eps);
+  out.in_scope = hold(hyp);
   // lemma:ns: Q*(s, a) >= Qhat+_n(s, a) + delta_n/(1-gamma^n) on supp(P_D(s_t, a_t)), hence V* >= Vhat+_n + the same.
   const R shift = dn / (R(1) - power(mdp.gamma, n));
   for (const auto& [sa, q] : nstep.Q)
@@ -63,8 +70,10 @@ Result evaluate(const Instance<R>& instance, const DataDistribution<R>& star, co
       if (std::getenv("OLC_VERBOSE"))
         std::cout << what << " stated-only violation at " << mdp.state_names[static_cast<std::size_t>(s)] << ": lhs "
                   << to_double(lhs) << " bound " << to_double(stated_bound) << " epsD "
-                  << to_text(hyp.data_olc.strong_eps) << " epsStar " << to_text(hyp.star_olc.strong_eps) << " gap "
-                  << (hyp.chunk_gap ? *hyp.chunk_gap : "-") << " dn " << to_text(dn) << "\n";
+                  << to_text(*suboptact.data_strong_olc.constant) << " epsStar "
+                  << to_text(*suboptact.star_strong_olc.constant) << " gap "
+                  << (holds(suboptact.chunk_support) ? "-" : suboptact.chunk_support.witness) << " dn " << to_text(dn)
+                  << "\n";
     }
     if (!out.in_scope) continue;
     EXPECT_GE(lhs, bound) << what << " state " << mdp.state_names[static_cast<std::size_t>(s)];
@@ -155,12 +164,14 @@ TEST(Compare, StateSupportInclusionIsNotEnough) {
     DataDistribution<R> star;
     star.components.push_back(component("optimal", 0));
     auto opt = optimal_values(instance.mdp);
-    auto hyp = hypotheses(instance, star, opt);
-    EXPECT_EQ(hyp.data_olc.strong_eps, R(0));
-    EXPECT_EQ(hyp.star_olc.strong_eps, R(0));
-    EXPECT_FALSE(hyp.state_gap);
-    EXPECT_FALSE(hyp.star_not_optimal);
-    ASSERT_TRUE(hyp.chunk_gap);
+    const auto with_data_star = with_star(instance, star);
+    const auto a = chunked_facts(with_data_star);
+    const auto hyp = results::thm_compare_hypotheses(a).suboptact;
+    EXPECT_EQ(*hyp.data_strong_olc.constant, R(0));
+    EXPECT_EQ(*hyp.star_strong_olc.constant, R(0));
+    EXPECT_FALSE(a.state_support_gap);
+    EXPECT_TRUE(holds(hyp.star_optimal)) << hyp.star_optimal.witness;
+    ASSERT_EQ(hyp.chunk_support.holds, Truth::no);
     const R dn = delta_n(instance.mdp, instance.data, h, opt);
     EXPECT_EQ(dn, (gamma - power(gamma, h)) / (R(1) - gamma));
     auto fp = chunked_fixed_point(instance.mdp, instance.data, h);

@@ -1,7 +1,8 @@
 // thm:optvar: V* - V-bullet <= thL/(1-gamma) + (thG + gamma^h min(thL, thG))/((1-gamma)(1-gamma^h))
 // on supp(P_D*(s_t)), for D a mixture of D* (collected by an optimal policy)
 // and components with local variability <= thL, D with global variability
-// <= thG. Every hypothesis is computed by the kernel on each instance.
+// <= thG. Every hypothesis is the module's (properties/results/thm_optvar.hpp),
+// computed on each instance: D* = the components flagged optimal.
 //
 // Findings (reports/errata/thm_optvar.md), each kept as a test:
 //  1. Without coverage the statement fails with thL = thG = 0: D* need not
@@ -32,7 +33,7 @@ Rational theta_top(const Rational& g, int h) { return (g - power(g, h)) / (4 * (
 
 void expect_hypotheses(const test::OptvarMeasure& m) {
   EXPECT_TRUE(m.rewards_unit);
-  EXPECT_FALSE(m.star_not_optimal) << *m.star_not_optimal;
+  EXPECT_TRUE(m.star_optimal()) << m.hypotheses.star_optimal.witness;
   EXPECT_FALSE(m.star_support.empty());
 }
 
@@ -85,7 +86,7 @@ TEST(ThmOptvar, FailsWithoutCoverageAtZeroVariability) {
   EXPECT_EQ(m.opt.V[X] - m.bullet.lo[X], g / (2 * (1 - g)));
   EXPECT_GT(m.opt.V[X] - m.bullet.lo[X], m.stated);  // the stated bound is 0
   EXPECT_EQ(m.stated, 0);
-  EXPECT_TRUE(m.coverage_gap);  // W (reached by D*'s segments) and Z (by pi-bullet) are not starts of D*
+  EXPECT_FALSE(m.covered()) << "W (reached by D*'s segments) and Z (by pi-bullet) are not starts of D*";
 }
 
 // Finding 2, literal hypotheses: the flower with theta_far = thL.
@@ -144,7 +145,7 @@ TEST(ThmOptvar, MinIsWrongEvenWithFullCoverage) {
       EXPECT_EQ(m.theta_local, thL);
       EXPECT_EQ(m.theta_global, thG);
       EXPECT_EQ(m.star_support.size(), 5u);
-      EXPECT_FALSE(m.coverage_gap);
+      EXPECT_TRUE(m.covered()) << m.hypotheses.coverage.witness;
       EXPECT_TRUE(m.bullet.exact_at(X));
       const Rational gap = m.opt.V[X] - m.bullet.lo[X];
       EXPECT_GT(gap, m.stated);
@@ -168,9 +169,10 @@ struct Tally {
 void check_random(const Instance<Rational>& instance, Tally& t, const std::string& where) {
   auto m = test::measure_optvar(instance);
   ++t.instances;
-  ASSERT_FALSE(m.star_not_optimal) << where;
+  ASSERT_TRUE(m.star_optimal()) << where << ": " << m.hypotheses.star_optimal.witness;
   ASSERT_TRUE(m.rewards_unit);
-  if (m.coverage_gap) {
+  if (!m.in_scope()) {  // optimality and the rewards asserted: what fails is the coverage
+    EXPECT_FALSE(m.covered()) << where;
     ++t.uncovered;
     if (m.worst_gap > m.corrected) ++t.uncovered_corrected_violations;
     return;
@@ -209,7 +211,7 @@ TEST(ThmOptvar, HillClimbCorrectedBound) {
       ++evaluations;
       try {
         auto m = test::measure_optvar(in);
-        if (m.star_not_optimal || m.coverage_gap || !m.rewards_unit) return std::nullopt;
+        if (!m.in_scope()) return std::nullopt;
         EXPECT_LE(m.worst_gap, m.corrected) << "hill-climb seed " << seed;
         return m.corrected > 0 ? to_double(m.worst_gap / m.corrected) : 0.0;
       } catch (const ChunkLimitError&) {
@@ -285,7 +287,7 @@ TEST(ThmOptvar, PerturbedConstructionsRespectCorrectedBound) {
             break;
         }
         auto m = test::measure_optvar(constructions::thm_optvartight(in));
-        if (m.star_not_optimal || !m.rewards_unit || m.coverage_gap) continue;
+        if (!m.in_scope()) continue;
         ++n;
         EXPECT_LE(m.worst_gap, m.corrected) << "h=" << h << " internal " << which << " x" << f;
         if (m.corrected > 0) best = std::max(best, to_double(m.worst_gap / m.corrected));

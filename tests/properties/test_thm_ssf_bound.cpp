@@ -3,10 +3,11 @@
 // theta_h-stochastic shortcuts give, on supp(P_D*(s_t)),
 //   V* - V-bullet <= alpha/((1-gamma)^2 (1-gamma^h(1-alpha))) + theta gamma^h/((1-gamma)(1-gamma^h)).
 // Random exact instances: D* a stationary optimal policy, D° open-loop
-// chunks, both starting everywhere (so beta is one constant); the kernel
-// computes the decomposition, D*'s optimality, D°'s strong OLC (eps 0), the
-// least alpha (properties/open_loop_mix.hpp) and the least theta with the
-// discount (properties/shortcuts.hpp). Then a local search for a violation.
+// chunks, both starting everywhere (so beta is one constant); the hypotheses
+// are the module's (properties/results/thm_ssf_bound.hpp): the decomposition,
+// D*'s optimality, D°'s strong OLC (eps 0), one beta in [0, 1), the least
+// alpha and the least theta with the discount. Then a local search for a
+// violation.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -30,23 +31,18 @@ SsfMeasure measure_ssf(const Instance<Rational>& instance) {
   const auto& mdp = instance.mdp;
   const int h = instance.h;
   SsfMeasure m;
-  check_support_closed(mdp, instance.data, h);
-  auto opt = optimal_values(mdp);
-  auto mix = open_loop_mix(mdp, instance.data, h);
-  if (!mix.decomposable) return m.why = mix.not_decomposable, m;
-  if (mix.star.components.empty() || mix.open_loop.components.empty()) return m.why = "no D* or no D°", m;
-  if (auto w = not_optimal_witness(mdp, mix.star, h, opt)) return m.why = *w, m;
-  auto olc = open_loop_consistency(mdp, mix.open_loop, h);
-  if (olc.strong_eps != 0) return m.why = "D° not strongly OLC", m;
-  if (!mix.beta_constant) return m.why = "beta varies with s_t", m;
-  if (!(mix.beta > 0 && mix.beta < 1)) return m.why = "beta outside (0, 1)", m;
+  const auto a = compute_facts(instance);
+  const auto hypotheses = results::thm_ssf_bound_hypotheses(a);
+  for (const auto& hypothesis : hypotheses.list())
+    if (hypothesis.holds != Truth::yes) return m.why = hypothesis.name + ": " + hypothesis.witness, m;
   if (!test::rewards_in_unit(mdp)) return m.why = "rewards outside [0, 1]", m;
-  m.alpha = mix.alpha;
-  m.theta = stochastic_shortcuts(mdp, h, opt.V).theta;
+  const auto& opt = a.optimal;
+  m.alpha = *hypotheses.alpha.constant;
+  m.theta = *hypotheses.shortcuts.constant;
   m.bound = bounds::ssf_bound(mdp.gamma, h, m.alpha, m.theta);
   auto fp = chunked_fixed_point(mdp, instance.data, h);
   auto bullet = closed_loop_value(mdp, first_actions(fp.best));
-  for (int s : support_states(mix.star)) {
+  for (int s : support_states(a.open_loop_mix.star)) {
     Rational g = opt.V[static_cast<std::size_t>(s)] - bullet.lo[static_cast<std::size_t>(s)];
     if (m.worst < 0 || g > m.worst_gap) m.worst = s, m.worst_gap = g;
   }

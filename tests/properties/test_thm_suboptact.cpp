@@ -1,8 +1,9 @@
 // thm:suboptact: V*(s_t) - V+_ac(s_t) <= eps gamma/(1-gamma) [2/(1-(1-2eps)gamma^h)
 // + 1/(1-(1-eps)gamma^h)] for s_t in supp(P_D*(s_t)), when D and D* are
 // strongly eps-OLC and supp(P_D(s_t, a_{t:t+h})) >= supp(P_D*(s_t, a_{t:t+h})).
-// Every hypothesis computed: eps = the larger of the two computed strong eps,
-// D* checked optimal, the chunk supports compared. V+_ac is the worst end of
+// Every hypothesis is the module's (properties/results/thm_suboptact.hpp): eps
+// = the larger of the two computed strong eps, D* checked optimal, the chunk
+// supports compared, assumption:data for D and D*. V+_ac is the worst end of
 // its interval (worst tie of pi+_ac, worst action where execution leaves the
 // data), so the bound is checked for every choice the data leaves open.
 #include <gtest/gtest.h>
@@ -29,8 +30,9 @@ struct Result {
 Result evaluate(const Instance<R>& instance, const DataDistribution<R>& star, const OptimalValues<R>& opt,
                 const std::string& what) {
   Result out;
-  auto hyp = hypotheses(instance, star, opt);
-  if (!hyp.in_scope_suboptact()) return out;
+  const auto with_data_star = with_star(instance, star);
+  const auto hyp = results::thm_suboptact_hypotheses(chunked_facts(with_data_star));
+  if (!hold(hyp)) return out;
   out.in_scope = true;
   out.eps = hyp.eps;
   const auto& mdp = instance.mdp;

@@ -1,16 +1,16 @@
 // thm:suboptdqc: V*(s_t) - V-bullet(s_t) <= (bound of thm:suboptact)/(1-gamma)
-// for s_t in supp(P_D*(s_t)), under the hypotheses of thm:suboptact (computed:
-// eps = the larger strong eps of D and D*, D* optimal, chunk supports).
-// pi-bullet plays the first action of pi+_ac, and is defined on
-// supp(P_D(s_t)) only (F1, reports/errata/thm_suboptdqc.md): where closed-loop
-// execution from s_t leaves supp(P_D*(s_t)) the proof's recursion has no
-// hypothesis to stand on, and the worst continuation can break the bound (the
-// tightness construction does). The corrected statement adds: every state
-// closed-loop execution reaches from s_t is in supp(P_D*(s_t)); it is
-// asserted, and the instances outside it are counted.
+// for s_t in supp(P_D*(s_t)), under the hypotheses of thm:suboptact (eps = the
+// larger strong eps of D and D*, D* optimal, chunk supports). pi-bullet plays
+// the first action of pi+_ac, and is defined on supp(P_D(s_t)) only (F1,
+// reports/errata/thm_suboptdqc.md): where closed-loop execution leaves
+// supp(P_D*(s_t)) the proof's recursion has no hypothesis to stand on, and the
+// worst continuation can break the bound (the tightness construction does).
+// The corrected statement adds: closed-loop execution from supp(P_D*(s_t))
+// stays in supp(P_D*(s_t)). Every hypothesis is the module's
+// (properties/results/thm_suboptdqc.hpp); the bound is asserted where they
+// all hold, and the instances where only thm:suboptact's hold are counted.
 #include <gtest/gtest.h>
 
-#include <deque>
 #include <iostream>
 
 #include "constructions/thm_suboptactight.hpp"
@@ -25,47 +25,29 @@ using R = Rational;
 namespace {
 
 struct Result {
-  bool in_scope = false;       // the hypotheses of thm:suboptact hold
-  int corrected = 0;           // states s_t whose closed-loop reach stays in supp(P_D*(s_t))
-  int outside = 0;             // states s_t whose reach leaves it
-  int outside_violations = 0;  // ... where the worst continuation breaks the bound
-  double ratio = 0;            // max over corrected s_t of (V* - V-bullet)/bound
+  bool suboptact_scope = false;  // the hypotheses of thm:suboptact hold
+  bool in_scope = false;         // ... and closed-loop execution stays in supp(P_D*(s_t)): all of thm:suboptdqc's
+  int corrected = 0;             // states s_t of supp(P_D*(s_t)) in scope (the bound asserted)
+  int outside = 0;               // states s_t of instances where execution leaves supp(P_D*(s_t))
+  int outside_violations = 0;    // ... where the worst continuation breaks the bound
+  double ratio = 0;              // max over the states in scope of (V* - V-bullet)/bound
 };
-
-// States closed-loop execution of pi-bullet can reach from s (uncovered ones
-// included, not expanded: any action is possible there).
-std::set<int> reach(const Mdp<R>& mdp, const std::map<int, std::vector<int>>& firsts, int s) {
-  std::set<int> seen{s};
-  std::deque<int> queue{s};
-  while (!queue.empty()) {
-    int x = queue.front();
-    queue.pop_front();
-    auto it = firsts.find(x);
-    if (it == firsts.end()) continue;
-    for (int a : it->second)
-      for (const auto& t : mdp.next(x, a))
-        if (seen.insert(t.next).second) queue.push_back(t.next);
-  }
-  return seen;
-}
 
 Result evaluate(const Instance<R>& instance, const DataDistribution<R>& star, const OptimalValues<R>& opt,
                 const std::string& what) {
   Result out;
-  auto hyp = hypotheses(instance, star, opt);
-  if (!hyp.in_scope_suboptact()) return out;
-  out.in_scope = true;
+  const auto with_data_star = with_star(instance, star);
+  const auto hyp = results::thm_suboptdqc_hypotheses(chunked_facts(with_data_star));
+  if (!hold(hyp.suboptact)) return out;
+  out.suboptact_scope = true;
+  out.in_scope = hold(hyp);
   const auto& mdp = instance.mdp;
   auto fp = chunked_fixed_point(mdp, instance.data, instance.h);
-  auto firsts = first_actions(fp.best);
-  auto bullet = closed_loop_value(mdp, firsts);
-  const R bound = bounds::suboptdqc(mdp.gamma, instance.h, hyp.eps);
-  auto star_support = support_states(star);
-  std::set<int> covered(star_support.begin(), star_support.end());
-  for (int s : star_support) {
+  auto bullet = closed_loop_value(mdp, first_actions(fp.best));
+  const R bound = bounds::suboptdqc(mdp.gamma, instance.h, hyp.suboptact.eps);
+  for (int s : support_states(star)) {
     const R gap = opt.V[static_cast<std::size_t>(s)] - bullet.lo[static_cast<std::size_t>(s)];
-    auto r = reach(mdp, firsts, s);
-    if (std::includes(covered.begin(), covered.end(), r.begin(), r.end())) {
+    if (out.in_scope) {
       ++out.corrected;
       EXPECT_LE(gap, bound) << what << " state " << mdp.state_names[static_cast<std::size_t>(s)];
       if (bound > 0) out.ratio = std::max(out.ratio, to_double(gap / bound));
@@ -86,24 +68,26 @@ SteeredOptions options_for(std::uint64_t seed) {
 }
 
 TEST(Suboptdqc, SteeredRandomInstances) {
-  int in_scope = 0, total = 0, corrected = 0, outside = 0, violations = 0;
+  int in_scope = 0, suboptact_scope = 0, total = 0, corrected = 0, outside = 0, violations = 0;
   double best = 0;
   std::uint64_t best_seed = 0;
   for (std::uint64_t seed = 1; in_scope < 1000 && total < 2000; ++seed) {
     auto x = steered_instance(seed, options_for(seed));
     ++total;
     auto r = evaluate(x, "seed " + std::to_string(seed));
+    if (r.suboptact_scope) ++suboptact_scope;
+    outside += r.outside;
+    violations += r.outside_violations;
     if (!r.in_scope) continue;
     ++in_scope;
     corrected += r.corrected;
-    outside += r.outside;
-    violations += r.outside_violations;
     if (r.ratio > best) best = r.ratio, best_seed = seed;
   }
-  std::cout << "[thm:suboptdqc] " << in_scope << " in scope of " << total << " (" << 100.0 * in_scope / total
-            << "%); states: " << corrected << " with closed-loop reach in supp(D*), " << outside << " outside ("
-            << violations << " break the bound for the worst continuation); largest (V* - V-bullet)/bound = " << best
-            << " (seed " << best_seed << ")\n";
+  std::cout << "[thm:suboptdqc] " << in_scope << " in scope of " << total << " (" << 100.0 * in_scope / total << "%), "
+            << corrected << " states; thm:suboptact's hypotheses alone hold on " << suboptact_scope
+            << ", where closed-loop execution leaves supp(D*) from " << outside << " states (" << violations
+            << " break the bound for the worst continuation); largest (V* - V-bullet)/bound = " << best << " (seed "
+            << best_seed << ")\n";
   EXPECT_GE(in_scope, 1000);
 }
 
@@ -121,7 +105,7 @@ TEST(Suboptdqc, HillClimbOnRatio) {
         steered_instance(scan[i].second, options_for(1)),
         [](const SteeredInstance& y) -> std::optional<double> {
           auto r = evaluate(y, "hill climb");
-          if (!r.in_scope || r.corrected == 0) return std::nullopt;
+          if (!r.in_scope) return std::nullopt;
           return r.ratio;
         },
         80, i + 1);
@@ -147,7 +131,7 @@ TEST(Suboptdqc, ConstructionOutsideAndInsideTheCorrectedScope) {
     auto instance = constructions::thm_suboptactight<R>(p, gamma, eps, c1, c2, eps / 4, c4, R(1, 2), in);
     auto opt = optimal_values(instance.mdp);
     auto r = evaluate(instance, *instance.data_star, opt, "construction " + std::to_string(i));
-    ASSERT_TRUE(r.in_scope);
+    ASSERT_TRUE(r.suboptact_scope);
     outside += r.outside;
     violations += r.outside_violations;
   }

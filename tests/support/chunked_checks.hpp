@@ -1,18 +1,20 @@
-// Hypotheses of the chunked-critic results (thm:suboptact, thm:suboptdqc,
-// thm:compare), computed by the kernel on an instance: strong OLC of D and
-// D*, the chunk-support inclusion supp(P_D(s_t, a_{t:t+h})) >=
-// supp(P_D*(s_t, a_{t:t+h})), optimality of D*, and delta_n (def:suboptdata).
+// What the chunked-critic suites (thm:suboptact, thm:suboptdqc, thm:compare)
+// compute beside the result modules: the chunks D supports from a state, the
+// suites' own delta_n (def:suboptdata, a reference for
+// properties/suboptimality.hpp) and the nominal value of a stationary chunk.
+// The hypotheses themselves are the modules' (properties/results/): a suite
+// runs compute_facts on the instance, with D* as its data_star, and reads
+// results::<label>_hypotheses.
 #pragma once
 
-#include <algorithm>
+#include <map>
 #include <optional>
 #include <set>
-#include <string>
+#include <stdexcept>
 #include <vector>
 
 #include "mdp/chunk_tree.hpp"
-#include "properties/data_star.hpp"
-#include "properties/olc.hpp"
+#include "properties/analysis.hpp"
 #include "solvers/chunk_values.hpp"
 #include "solvers/optimal.hpp"
 
@@ -25,16 +27,33 @@ std::set<std::vector<int>> supported_chunks(const Mdp<S>& mdp, const DataDistrib
   return out;
 }
 
-// The support inclusions and the optimality of D* are the product's own
-// checks (properties/data_star.hpp), so tests, sweeps and olc_check agree.
-using olc::chunk_support_gap;
-using olc::state_support_gap;
-
-// Every action D* plays within a segment of `length` steps is greedy w.r.t. Q*.
+// The instance the result modules read: `instance` with D* as its data_star.
 template <class S>
-std::optional<std::string> not_optimal(const Mdp<S>& mdp, const DataDistribution<S>& star, int length,
-                                       const OptimalValues<S>& opt) {
-  return not_optimal_witness(mdp, star, length, opt);
+Instance<S> with_star(Instance<S> instance, const DataDistribution<S>& star) {
+  instance.data_star = star;
+  return instance;
+}
+
+// compute_facts on `instance` (which must outlive the analysis), with every
+// quantity the chunked results' hypotheses read: a missing one (a quantity that
+// does not exist on the instance) fails the suite instead of reading defaults.
+template <class S>
+Analysis<S> chunked_facts(const Instance<S>& instance) {
+  auto a = compute_facts(instance);
+  if (auto missing = a.missing({"olc", "olc_star", "chunk_support", "Vhat+_ac", "V-bullet"}))
+    throw std::runtime_error("not evaluated: " + *missing);
+  return a;
+}
+
+// Every hypothesis of a module's list certainly holds; one hypothesis does.
+template <class Hypotheses>
+bool hold(const Hypotheses& h) {
+  return all_hold(h.list()) == Truth::yes;
+}
+
+template <class S>
+bool holds(const Hypothesis<S>& h) {
+  return h.holds == Truth::yes;
 }
 
 // delta_n of def:suboptdata: min over (s_t, a_t) in supp(P_D(s_t, a_t)) of
@@ -63,26 +82,6 @@ S delta_n(const Mdp<S>& mdp, const DataDistribution<S>& data, int n, const Optim
     }
   }
   return best ? *best : S(0);
-}
-
-template <class S>
-struct Hypotheses {
-  OlcResult<S> data_olc, star_olc;
-  S eps{0};  // max of the two computed strong eps: the eps the theorems are applied with
-  std::optional<std::string> chunk_gap, state_gap, star_not_optimal;
-  bool in_scope_suboptact() const { return !chunk_gap && !star_not_optimal; }
-};
-
-template <class S>
-Hypotheses<S> hypotheses(const Instance<S>& instance, const DataDistribution<S>& star, const OptimalValues<S>& opt) {
-  Hypotheses<S> out;
-  out.data_olc = open_loop_consistency(instance.mdp, instance.data, instance.h);
-  out.star_olc = open_loop_consistency(instance.mdp, star, instance.h);
-  out.eps = std::max(out.data_olc.strong_eps, out.star_olc.strong_eps);
-  out.chunk_gap = chunk_support_gap(instance.mdp, instance.data, star, instance.h);
-  out.state_gap = state_support_gap(instance.mdp, instance.data, star);
-  out.star_not_optimal = not_optimal(instance.mdp, star, instance.segment_length(), opt);
-  return out;
 }
 
 // The nominal value of always playing chunk `e` at `s` (every other state

@@ -1,22 +1,17 @@
-// thm:optvar and thm:ssf-bound measured on one instance: every hypothesis
-// computed by the kernel, V*, V-bullet (interval over free choices and ties),
+// thm:optvar measured on one instance: its hypotheses as the module computes
+// them (properties/results/thm_optvar.hpp: D* = the components flagged
+// optimal, assumption:data, D* optimal, the coverage of the correction,
+// theta_L and theta_G), V*, V-bullet (interval over free choices and ties),
 // V+_ac, and the closed forms. Shared by the tightness suite and the property
 // suites.
 #pragma once
 
-#include <deque>
-#include <optional>
-#include <set>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
-#include "mdp/validate.hpp"
+#include "properties/analysis.hpp"
 #include "properties/bounds.hpp"
-#include "properties/data_star.hpp"
-#include "properties/olc.hpp"
-#include "properties/open_loop_mix.hpp"
-#include "properties/shortcuts.hpp"
-#include "properties/variability.hpp"
-#include "solvers/chunk_values.hpp"
 
 namespace olc::test {
 
@@ -27,20 +22,9 @@ inline bool rewards_in_unit(const Mdp<Rational>& mdp) {
   return true;
 }
 
-// D's components flagged optimal, renormalised (D* of thm:optvar).
-inline DataDistribution<Rational> flagged_star(const DataDistribution<Rational>& data) {
-  DataDistribution<Rational> star;
-  star.json_path = data.json_path;
-  Rational total(0);
-  for (const auto& c : data.components)
-    if (c.optimal) star.components.push_back(c), total += c.weight;
-  for (auto& c : star.components) c.weight /= total;
-  return star;
-}
-
 struct OptvarMeasure {
   bool rewards_unit = false;
-  std::optional<std::string> star_not_optimal;
+  results::ThmOptvarHypotheses<Rational> hypotheses;
   std::vector<int> star_support;
   Rational theta_local, theta_global;
   LocalVariability<Rational> local;
@@ -48,11 +32,14 @@ struct OptvarMeasure {
   OptimalValues<Rational> opt;
   ChunkedFixedPoint<Rational> fp;
   ExecutedValue<Rational> bullet, plus;
-  std::optional<int> coverage_gap;  // nullopt: the coverage above holds
-  Rational stated, corrected;       // bounds::optvar and (thL + thG)/((1-gamma)(1-gamma^h))
+  Rational stated, corrected;  // bounds::optvar and (thL + thG)/((1-gamma)(1-gamma^h))
   // Worst state of supp(P_D*(s_t)) for V* - V-bullet.lo, and that gap.
   int worst = -1;
   Rational worst_gap{0};
+  bool star_optimal() const { return hypotheses.star_optimal.holds == Truth::yes; }
+  bool covered() const { return hypotheses.coverage.holds == Truth::yes; }  // the coverage the proof needs
+  // Every hypothesis of the corrected thm:optvar holds, and the rewards are in [0, 1].
+  bool in_scope() const { return all_hold(hypotheses.list()) == Truth::yes && rewards_unit; }
 };
 
 using bounds::optvar_corrected;
@@ -60,22 +47,21 @@ using bounds::optvar_corrected;
 inline OptvarMeasure measure_optvar(const Instance<Rational>& instance) {
   const auto& mdp = instance.mdp;
   const int h = instance.h;
+  const auto a = compute_facts(instance);
+  if (auto missing = a.missing({"Vhat+_ac", "V+_ac", "V-bullet", "theta_G"}))
+    throw std::runtime_error("measure_optvar: " + *missing);
   OptvarMeasure m;
   m.rewards_unit = rewards_in_unit(mdp);
-  check_support_closed(mdp, instance.data, h);
-  m.opt = optimal_values(mdp);
-  auto star = flagged_star(instance.data);
-  m.star_not_optimal = not_optimal_witness(mdp, star, h, m.opt);
-  m.star_support = support_states(star);
-  m.local = local_variability(mdp, instance.data, h, m.opt.V);
-  m.global = global_variability(mdp, instance.data, h, m.opt.V);
-  m.theta_local = m.local.theta;
-  m.theta_global = m.global.theta;
-  m.fp = chunked_fixed_point(mdp, instance.data, h);
-  auto firsts = first_actions(m.fp.best);
-  m.bullet = closed_loop_value(mdp, firsts);
-  m.plus = chunk_policy_value(mdp, m.fp.best);
-  m.coverage_gap = star_coverage_gap(mdp, instance.data, star, h, firsts);
+  m.hypotheses = results::thm_optvar_hypotheses(a);
+  m.opt = a.optimal;
+  m.star_support = support_states(a.flagged);
+  m.local = a.local_variability;
+  m.global = a.global_variability;
+  m.theta_local = *m.hypotheses.local_variability.constant;
+  m.theta_global = *m.hypotheses.global_variability.constant;
+  m.fp = a.fixed_point;
+  m.bullet = a.v_bullet;
+  m.plus = a.v_plus_ac;
   m.stated = bounds::optvar(mdp.gamma, h, m.theta_local, m.theta_global);
   m.corrected = optvar_corrected(mdp.gamma, h, m.theta_local, m.theta_global);
   for (int s : m.star_support) {
