@@ -8,11 +8,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# BUILD_TESTING=OFF builds the tools and libraries only and needs no
+# GoogleTest (scripts/bootstrap.sh tools); ON adds tests/ and bench/.
+option(BUILD_TESTING "Build the GoogleTest suites and register them with ctest" ON)
+
+# The project's own code builds at -Wall -Wextra (directory-scoped, not a
+# usage requirement of the kernel library).
+add_compile_options(-Wall -Wextra)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 
@@ -20,12 +27,16 @@ add_library(olc_kernel mdp/scalar.cpp mdp/json_io.cpp)
 target_include_directories(olc_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(olc_kernel PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
                                         ${MPFR_LIBRARY} ${GMP_LIBRARY})
-target_compile_options(olc_kernel PUBLIC -Wall -Wextra)
 
 add_executable(olc_check cli/olc_check.cpp)
 target_link_libraries(olc_check PRIVATE olc_kernel CLI11::CLI11)
 add_subdirectory(reports)
 
+# Always, so that a build directory switched to BUILD_TESTING=OFF no longer
+# lists the suites it registered before (ctest then finds no tests).
 enable_testing()
-add_subdirectory(tests)
-add_subdirectory(bench)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

@@ -1,10 +1,29 @@
 #!/usr/bin/env bash
 # Installs the Debian packages olc needs (only those missing), then configures
 # and builds it in ./build. Run as root on Debian 12 (or with sudo available).
+#
+#   scripts/bootstrap.sh tools   olc_check and olc_sweep only (BUILD_TESTING=OFF,
+#                                no GoogleTest needed)
+#   scripts/bootstrap.sh tests   everything, with the test suites (BUILD_TESTING=ON);
+#                                the default when no mode is given
+#
+# Both modes use the same build directory: switching reconfigures it and
+# rebuilds only what changed. CMAKE_BUILD_PARALLEL_LEVEL sets the number of
+# parallel jobs (default: the number of processors).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-packages=(g++ cmake make libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libgtest-dev libcli11-dev
-          nlohmann-json3-dev gnuplot-nox)
+mode="${1:-tests}"
+case "$mode" in
+  tools) testing=OFF ;;
+  tests) testing=ON ;;
+  *)
+    echo "usage: $0 [tools|tests]" >&2
+    exit 2
+    ;;
+esac
+packages=(g++ cmake make libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev
+          gnuplot-nox)
+[ "$mode" = tests ] && packages+=(libgtest-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -15,5 +34,5 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >&2
-cmake --build build -j "$(nproc)" >&2
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING="$testing" >&2
+cmake --build build -j "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}" >&2
