@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
-project(olc LANGUAGES CXX)
+project(olc VERSION 0.2.0
+        DESCRIPTION "Exact verifier for the theory of action-chunking Q-learning (Decoupled Q-Chunking)"
+        LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,8 +25,11 @@ find_package(CLI11 REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 
+# olc/version.hpp: the project version and the git commit at configure time.
+include(cmake/version.cmake)
+
 add_library(olc_kernel mdp/scalar.cpp mdp/json_io.cpp)
-target_include_directories(olc_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(olc_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${OLC_GENERATED_INCLUDE_DIR})
 target_link_libraries(olc_kernel PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
                                         ${MPFR_LIBRARY} ${GMP_LIBRARY})
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "mdp/json_io.hpp"
+#include "olc/version.hpp"
 #include "properties/analysis.hpp"
 
 namespace {
@@ -235,6 +236,7 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
   if (options.json_output) {
     json out;
     out["format"] = "olc-report/1";
+    out["version"] = {{"olc", OLC_VERSION}, {"commit", OLC_GIT_COMMIT}};
     out["scalar"] = options.scalar;
     out["gamma"] = value(mdp.gamma);
     out["h"] = instance.h;
@@ -440,6 +442,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 success; 2 bad input or a limit exceeded (nothing else printed); 3 a result's computed "
       "hypotheses hold and its bound is certainly VIOLATED, beyond the certified error bound in the floating modes "
       "(a counterexample to the paper; never for a row undecided within rounding)."};
+  app.set_version_flag("--version", "olc_check " OLC_VERSION_STRING);
   Options options;
   app.add_option("file", options.file, "instance in the olc-mdp/1 JSON format (docs/input-format.md)")->required();
   app.add_option("--scalar", options.scalar,
