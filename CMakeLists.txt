@@ -14,24 +14,35 @@ endif()
 # GoogleTest (scripts/bootstrap.sh tools); ON adds tests/ and bench/.
 option(BUILD_TESTING "Build the GoogleTest suites and register them with ctest" ON)
 
-# The project's own code builds at -Wall -Wextra (directory-scoped, not a
-# usage requirement of the kernel library).
+include(GNUInstallDirs)
+
+# The project's own code builds at -Wall -Wextra; the flags stay out of the
+# installed package (directory-scoped, not a usage requirement of olc::kernel).
 add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_library(GMP_LIBRARY gmp REQUIRED)
-find_library(MPFR_LIBRARY mpfr REQUIRED)
+# GMP and MPFR as imported targets olc::gmp and olc::mpfr (the same file is
+# installed and included by olcConfig.cmake, so the export names no path).
+include(cmake/olcMultiprecision.cmake)
+if(NOT olc_multiprecision_FOUND)
+  message(FATAL_ERROR "olc needs GMP and MPFR (Debian: libgmp-dev libmpfr-dev)")
+endif()
 
 # olc/version.hpp: the project version and the git commit at configure time.
 include(cmake/version.cmake)
 
 add_library(olc_kernel mdp/scalar.cpp mdp/json_io.cpp)
-target_include_directories(olc_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${OLC_GENERATED_INCLUDE_DIR})
-target_link_libraries(olc_kernel PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
-                                        ${MPFR_LIBRARY} ${GMP_LIBRARY})
+add_library(olc::kernel ALIAS olc_kernel)
+target_include_directories(olc_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                             $<BUILD_INTERFACE:${OLC_GENERATED_INCLUDE_DIR}>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/olc>)
+target_compile_features(olc_kernel PUBLIC cxx_std_20)
+target_link_libraries(olc_kernel PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json olc::mpfr
+                                        olc::gmp)
+set_target_properties(olc_kernel PROPERTIES EXPORT_NAME kernel)
 
 add_executable(olc_check cli/olc_check.cpp)
 target_link_libraries(olc_check PRIVATE olc_kernel CLI11::CLI11)
@@ -45,3 +56,5 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
   add_subdirectory(bench)
 endif()
+
+include(cmake/install.cmake)

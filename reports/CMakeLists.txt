@@ -1,7 +1,9 @@
 # Sweeps (bound versus actual as CSV), their gnuplot plots and the index
-# page (issue 7): the olc_reports library and the olc_sweep program.
+# page: the olc_reports library and the olc_sweep program.
 add_library(olc_reports sweep.cpp sweeps_bias.cpp sweeps_suboptimality.cpp sweeps_closed_loop.cpp sweeps_lemmas.cpp plot.cpp index.cpp)
+add_library(olc::reports ALIAS olc_reports)
 target_link_libraries(olc_reports PUBLIC olc_kernel)
+set_target_properties(olc_reports PROPERTIES EXPORT_NAME reports)
 
 add_executable(olc_sweep ${PROJECT_SOURCE_DIR}/cli/olc_sweep.cpp)
 target_link_libraries(olc_sweep PRIVATE olc_reports CLI11::CLI11)

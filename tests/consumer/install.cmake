@@ -1,0 +1,14 @@
+# The installed package works for a project outside this build: install into
+# a fresh prefix (cmake --install), configure tests/consumer against it with
+# CMAKE_PREFIX_PATH, build it and run it on examples/components.json.
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_COMMAND} "-DOLC_BUILD_DIR=${PROJECT_BINARY_DIR}" "-DOLC_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 "-DOLC_VERSION=${PROJECT_VERSION}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer"
+                 "-DCONFIG=$<CONFIG>" "-DGENERATOR=${CMAKE_GENERATOR}" "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+                 -P ${CMAKE_CURRENT_LIST_DIR}/ctest/run_install_test.cmake)
+set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900)
+
+add_test(NAME version_is_consistent
+         COMMAND ${CMAKE_COMMAND} "-DOLC_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DOLC_VERSION=${PROJECT_VERSION}"
+                 -P ${CMAKE_CURRENT_LIST_DIR}/ctest/check_version_files.cmake)
+set_tests_properties(version_is_consistent PROPERTIES LABELS install)
