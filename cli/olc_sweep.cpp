@@ -126,7 +126,10 @@ std::string plan_text(const Sweep& sweep, const Plan& plan, const Summary& summa
     for (const auto& g : plan.grid)
       if (g.name == p.name) {
         values.clear();
-        for (const auto& v : g.values) values += (values.empty() ? "" : ",") + to_text(v);
+        for (const auto& v : g.values) {  // not "," + to_text(v): a false -Wrestrict in GCC 12 at -O2
+          if (!values.empty()) values += ',';
+          values += to_text(v);
+        }
       }
     grid += (grid.empty() ? "" : ", ") + p.name + " in {" + values + "}";
   }

@@ -43,7 +43,14 @@ std::string anchor(const std::string& label) {
 std::string ratio_range(const Summary& s) {
   if (!s.max_ratio) return "-";
   if (*s.min_ratio == *s.max_ratio) return to_text(*s.max_ratio);
-  return "[" + decimal_text(*s.min_ratio) + ", " + decimal_text(*s.max_ratio) + "]";
+  // Appended piece by piece: "[" + std::string&& (string::insert at -O2)
+  // gives a false -Wrestrict inside libstdc++ with GCC 12.
+  std::string out = "[";
+  out += decimal_text(*s.min_ratio);
+  out += ", ";
+  out += decimal_text(*s.max_ratio);
+  out += "]";
+  return out;
 }
 
 std::string verdict(const IndexEntry& e) {

@@ -1,5 +1,12 @@
 #include <gtest/gtest.h>
 
+// Boost's mpfr_float str(), instantiated here for the assertions' messages,
+// gives a false -Wrestrict inside libstdc++ with GCC 12 at -O2 and above.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wrestrict"
+#include <boost/multiprecision/mpfr.hpp>
+#pragma GCC diagnostic pop
+
 #include "mdp/scalar.hpp"
 
 using olc::parse_rational;

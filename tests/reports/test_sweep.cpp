@@ -166,8 +166,11 @@ TEST(Sweep, EveryResultOfTheDefaultSetHasCsvAndPlots) {
   std::string index = slurp(all_dir() / "index.md");
   for (const auto& sweep : registry()) {
     EXPECT_NE(index.find("## " + sweep.label), std::string::npos) << sweep.label;
-    EXPECT_NE(index.find("(" + file_stem(sweep.label) + ".csv)"), std::string::npos) << sweep.label;
-    EXPECT_NE(index.find("(" + file_stem(sweep.label) + ".svg)"), std::string::npos) << sweep.label;
+    // append, not "(" + std::string&&: a false -Wrestrict in GCC 12 at -O2
+    EXPECT_NE(index.find(std::string("(").append(file_stem(sweep.label)).append(".csv)")), std::string::npos)
+        << sweep.label;
+    EXPECT_NE(index.find(std::string("(").append(file_stem(sweep.label)).append(".svg)")), std::string::npos)
+        << sweep.label;
   }
 }
 
