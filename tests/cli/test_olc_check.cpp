@@ -261,7 +261,9 @@ TEST(OlcCheckVerdicts, FloatingModesNeverExitThreeOnAnExactTie) {
       ASSERT_EQ(rechecked.exit_code, 0) << gamma << " " << scalar << "\n" << rechecked.err;
       auto row = nlohmann::json::parse(rechecked.out)["theorems"]["corollary:vb"];
       EXPECT_EQ(row["verdict"], "holds") << gamma << " " << scalar;
-      if (verdict == "undecided") EXPECT_TRUE(row.contains("recheck")) << gamma << " " << scalar;
+      if (verdict == "undecided") {
+        EXPECT_TRUE(row.contains("recheck")) << gamma << " " << scalar;
+      }
     }
   }
 }

@@ -78,10 +78,16 @@ TEST(BcvbiasTightErratum, DeltaBranchMustStartAtX0) {
     EXPECT_NE(as_written, Rational(1));  // not a distribution without X0 -> X~1
     for (int a = 0; a < 2; ++a) mdp.transitions[mdp.index(0, a)] = {{1, Rational(1)}};
     auto m = measure(instance);
-    if (h == 2) EXPECT_EQ(m.eps, 0);
-    if (h == 3) EXPECT_EQ(m.eps, 2 * delta * (1 - delta));
+    if (h == 2) {
+      EXPECT_EQ(m.eps, 0);
+    }
+    if (h == 3) {
+      EXPECT_EQ(m.eps, 2 * delta * (1 - delta));
+    }
     EXPECT_LT(m.gap, bounds::bcvbias(gamma, h, 2 * delta * (1 - delta)));
-    if (m.eps > 0) EXPECT_LT(m.gap, bounds::bcvbias(gamma, h, m.eps));
+    if (m.eps > 0) {
+      EXPECT_LT(m.gap, bounds::bcvbias(gamma, h, m.eps));
+    }
   }
 }
 
@@ -100,7 +106,9 @@ TEST(BcvbiasTightErratum, FlippedSignNeedsZFlippedToo) {
         auto m = measure(instance);
         Rational gh = power(gamma, h);
         EXPECT_EQ(-m.gap, m.eps * (gamma - gh) / ((1 - gamma) * (1 - (1 - m.eps) * gh)));
-        if (m.eps > 0 && gamma > 0) EXPECT_LT(-m.gap, bounds::bcvbias(gamma, h, m.eps));
+        if (m.eps > 0 && gamma > 0) {
+          EXPECT_LT(-m.gap, bounds::bcvbias(gamma, h, m.eps));
+        }
       }
 }
 

@@ -83,7 +83,9 @@ TEST(LotteryErratum, PaperMdpHasVStarAboveVStarAc) {
           EXPECT_EQ(m.eps, eps);
           EXPECT_EQ(m.v_star_ac - m.v_plus, bounds::lottery(gamma, c));
           EXPECT_EQ(m.v_star - m.v_plus, gamma * (c / 2 + Rational(1, 4)) / (1 - gamma));
-          if (gamma > 0) EXPECT_GT(m.v_star, m.v_star_ac);
+          if (gamma > 0) {
+            EXPECT_GT(m.v_star, m.v_star_ac);
+          }
         }
 }
 

@@ -121,7 +121,9 @@ Outcome check_cell(const Cell& c, bool deficit_at_x0) {
   Outcome out;
   out.in_range = needed <= capacity;
   out.impossible = closed > H;
-  if (out.impossible) EXPECT_FALSE(out.in_range);
+  if (out.impossible) {
+    EXPECT_FALSE(out.in_range);
+  }
   if (out.in_range) {
     EXPECT_EQ(opt.V[X0] - fp.V.at(X0), (2 * e * g - c.c2) / ((one - g) * one_minus_b_gh(one - 2 * e, g, h)))
         << "V* - Vhat+_ac";
@@ -138,8 +140,9 @@ Outcome check_cell(const Cell& c, bool deficit_at_x0) {
   auto nstep = nstep_fixed_point(mdp, instance.data, instance.n);
   const R dn = test::chunked::delta_n(mdp, instance.data, instance.n, opt);
   for (const auto& [s, v] : nstep.V)
-    if (s == X0 || s == SuboptactTightStates{h}.g())
+    if (s == X0 || s == SuboptactTightStates{h}.g()) {
       EXPECT_GE(vplus.lo[static_cast<std::size_t>(s)] - v, bounds::compare(g, h, instance.n, hyp.eps, dn));
+    }
   return out;
 }
 

@@ -121,7 +121,9 @@ TEST(DistributionsProperty, RecursionsAgreeWithChunkEnumeration) {
       for (int k = 0; k <= h; ++k) {
         EXPECT_EQ(data_state[k], data_m.state[k]) << "seed " << seed << " k " << k;
         EXPECT_EQ(open_state[k], open_m.state[k]) << "seed " << seed << " k " << k;
-        if (k < h) EXPECT_EQ(open_sa[k], open_m.state_action[k]) << "seed " << seed << " k " << k;
+        if (k < h) {
+          EXPECT_EQ(open_sa[k], open_m.state_action[k]) << "seed " << seed << " k " << k;
+        }
       }
     }
   }

@@ -77,7 +77,9 @@ TEST(LemmaMvpCp, RandomDistributions) {
         ASSERT_EQ(cond, mix);
       }
       if (beta <= alpha) found = true;
-      if (P2y > 0 && P1y <= P2y) EXPECT_LE(beta, ahat[y]);
+      if (P2y > 0 && P1y <= P2y) {
+        EXPECT_LE(beta, ahat[y]);
+      }
     }
     EXPECT_TRUE(found) << "trial " << trial;
   }
@@ -130,7 +132,9 @@ TEST(LemmaTvc, RandomJointDistributions) {
       }
       const Rational d = tv(cond, px);
       ASSERT_LE(d, 1 - py);
-      if (py < 1) ASSERT_EQ(d, (1 - py) * tv(cond, rest));
+      if (py < 1) {
+        ASSERT_EQ(d, (1 - py) * tv(cond, rest));
+      }
     }
   }
 }

@@ -83,7 +83,9 @@ TEST(Variability, EqualsBruteForceOnRandomInstances) {
     // theta^G of the mixture is at least each component's spread given the
     // chunk, and local spreads condition on less: theta^L >= theta^G for a
     // single component.
-    if (instance.data.components.size() == 1) EXPECT_GE(local.theta, global.theta);
+    if (instance.data.components.size() == 1) {
+      EXPECT_GE(local.theta, global.theta);
+    }
     ++checked;
   }
   EXPECT_EQ(checked, 300);

@@ -60,7 +60,7 @@ TEST(Verdicts, ComparisonsRespectTheErrorBound) {
 // violated), and the exact re-check gives the exact verdict.
 TEST(Verdicts, FloatingModesNeverCallAnExactTieViolated) {
   for (int h : {2, 3})
-    for (const Rational delta : {Rational(1, 4), Rational(1, 3)}) {
+    for (const Rational& delta : {Rational(1, 4), Rational(1, 3)}) {
       const Rational gamma(9, 10);
       auto exact = constructions::thm_bcvbiastight<Rational>({h, true}, gamma, delta);
       auto e = analyse_instance(exact);

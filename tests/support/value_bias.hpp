@@ -114,7 +114,7 @@ struct RatioRecord {
   std::string name;
   int seen = 0, in_scope = 0;
   double max_ratio = 0;
-  std::string argmax;
+  std::string argmax{};  // defaulted, so RatioRecord{"name"} initializes every member
   void add(double ratio, const std::string& where) {
     if (ratio > max_ratio || argmax.empty()) max_ratio = std::max(max_ratio, ratio), argmax = where;
   }
