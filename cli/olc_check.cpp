@@ -9,6 +9,7 @@
 #include "mdp/json_io.hpp"
 #include "mdp/out_of_memory.hpp"
 #include "mdp/representable.hpp"
+#include "olc/version.hpp"
 #include "properties/analysis.hpp"
 
 namespace {
@@ -242,6 +243,7 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
   if (options.json_output) {
     json out;
     out["format"] = "olc-report/1";
+    out["version"] = {{"olc", OLC_VERSION}, {"commit", OLC_GIT_COMMIT}};
     out["scalar"] = options.scalar;
     out["gamma"] = value(mdp.gamma);
     out["h"] = instance.h;
@@ -467,6 +469,7 @@ int main(int argc, char** argv) {
       "(nothing else printed); 3 a result's computed "
       "hypotheses hold and its bound is certainly VIOLATED, beyond the certified error bound in the floating modes "
       "(a counterexample to the paper; never for a row undecided within rounding)."};
+  app.set_version_flag("--version", "olc_check " OLC_VERSION_STRING);
   Options options;
   app.add_option("file", options.file,
                  "instance in the olc-mdp/1 JSON format (docs/input-format.md); - reads standard input")

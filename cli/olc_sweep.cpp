@@ -19,6 +19,7 @@
 #include "mdp/json_io.hpp"
 #include "mdp/out_of_memory.hpp"
 #include "mdp/text.hpp"
+#include "olc/version.hpp"
 #include "reports/index.hpp"
 #include "reports/plot.hpp"
 #include "reports/sweep.hpp"
@@ -186,7 +187,10 @@ std::string plan_text(const Sweep& sweep, const Plan& plan, const Summary& summa
     for (const auto& g : plan.grid)
       if (g.name == p.name) {
         values.clear();
-        for (const auto& v : g.values) values += (values.empty() ? "" : ",") + to_text(v);
+        for (const auto& v : g.values) {  // not "," + to_text(v): a false -Wrestrict in GCC 12 at -O2
+          if (!values.empty()) values += ',';
+          values += to_text(v);
+        }
       }
     grid += (grid.empty() ? "" : ", ") + p.name + " in {" + values + "}";
   }
@@ -390,6 +394,7 @@ int main(int argc, char** argv) {
       "  olc_sweep thm:suboptact --random 200 --seed 7 --states 2:6 -o subopt.csv --plot\n"
       "  olc_sweep --all --out reports/sweeps",
       "olc_sweep"};
+  app.set_version_flag("--version", "olc_sweep " OLC_VERSION_STRING);
   app.add_option("label", o.label, "the result's label in the paper, e.g. thm:bcvbias (see --list)");
   app.add_option("--grid", o.grid,
                  "tightness: a parameter's values, name=lo:hi:step (inclusive, exact: 0:1/2:1/10), name=v1,v2,... "
