@@ -37,7 +37,7 @@ std::vector<std::pair<int, S>> as_list(const StateDistribution<S>& d, const S& s
 }
 
 template <class S>
-void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& data, const std::map<int, S>& starts, int from,
+void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
                     const StateDistribution<S>& reached, int length, const char* what) {
   for (const auto& [x, p] : reached)
     if (p != S(0) && !starts.count(x) && !mdp.is_terminal(x))

@@ -62,16 +62,27 @@ Hypothesis<S> flagged_star_optimal(const Analysis<S>& a) {
                        a.flagged_optimal.optimal, a.flagged_optimal.witness);
 }
 
+// A hypothesis whose quantity was not evaluated is undecided, never a
+// default read as holding (the rows needing it are not evaluated anyway).
+template <class S>
+void unless_evaluated(Hypothesis<S>& h, const Analysis<S>& a, const char* quantity) {
+  if (auto missing = a.missing({quantity})) h.holds = Truth::undecided, h.witness = "not evaluated: " + *missing;
+}
+
 template <class S>
 Hypothesis<S> olc_constant(const std::string& who, bool strong, const OlcResult<S>& olc, const Analysis<S>& a) {
-  return constant_hypothesis<S>(who + (strong ? " strongly" : " weakly") + " eps_h-OLC (def:olc)",
-                                strong ? olc.strong_eps : olc.weak_eps, a.errors.probability);
+  auto h = constant_hypothesis<S>(who + (strong ? " strongly" : " weakly") + " eps_h-OLC (def:olc)",
+                                  strong ? olc.strong_eps : olc.weak_eps, a.errors.probability);
+  unless_evaluated(h, a, &olc == &a.olc ? "olc" : "olc_star");
+  return h;
 }
 
 template <class S>
 Hypothesis<S> chunk_support(const Analysis<S>& a) {
-  return hypothesis<S>("supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h}))",
-                       a.chunk_support_gap ? Truth::no : Truth::yes, a.chunk_support_gap.value_or(""));
+  auto h = hypothesis<S>("supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h}))",
+                         a.chunk_support_gap ? Truth::no : Truth::yes, a.chunk_support_gap.value_or(""));
+  unless_evaluated(h, a, "chunk_support");
+  return h;
 }
 
 // A property that holds for a superset of pi+_ac's ties holds for the exact
