@@ -2,3 +2,7 @@
 # product's core quantities, exactly, on random small instances of every data
 # representation.
 olc_test(test_reference reference/test_reference.cpp reference)
+# Every closed form of properties/bounds.hpp at hand-computed points, and the
+# verdict logic of properties/verdict.hpp on hand-made checks.
+olc_test(test_closed_forms reference/test_closed_forms.cpp bounds)
+olc_test(test_verdict_logic reference/test_verdict_logic.cpp verdicts)
