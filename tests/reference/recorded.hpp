@@ -27,6 +27,10 @@ inline const char* recorded_name(RecordedKind k) {
 
 struct Recorded {
   std::string json;
+  // The MDP as the generator wrote it (terminal states absorbing under every
+  // action with reward 0), built without the product's reader.
+  Mdp<Q> mdp;
+  int h = 1, n = 1;
   RecordedKind kind;
   // Recorded data: every window (segment of L = max(h, n) steps) with its weight.
   std::vector<std::pair<Path, Q>> windows;
@@ -49,7 +53,8 @@ inline Recorded random_recorded(RecordedKind kind, std::uint64_t seed) {
   const int h = uniform(1, 3), n = uniform(1, 3), L = std::max(h, n);
   const int terminal = S >= 3 && uniform(0, 2) == 0 ? S - 1 : -1;
   nlohmann::json j;
-  j["gamma"] = fraction(uniform(0, 9), 10);
+  const int gamma = uniform(0, 9);
+  j["gamma"] = fraction(gamma, 10);
   j["h"] = h;
   j["n"] = n;
   for (int s = 0; s < S; ++s) j["states"].push_back(name('s', s));
@@ -61,9 +66,26 @@ inline Recorded random_recorded(RecordedKind kind, std::uint64_t seed) {
   j["transitions"] = nlohmann::json::object();
   j["rewards"] = nlohmann::json::object();
   const std::vector<std::string> rewards{"-1/2", "0", "1/4", "1/2", "3/4", "1", "0"};
+  const std::vector<Q> reward_values{Q(-1) / 2, Q(0), Q(1) / 4, Q(1) / 2, Q(3) / 4, Q(1), Q(0)};
+  std::vector<std::string> state_names, action_names;
+  for (int s = 0; s < S; ++s) state_names.push_back(name('s', s));
+  for (int a = 0; a < A; ++a) action_names.push_back(name('a', a));
+  Mdp<Q> own;
+  own.state_names = state_names;
+  own.action_names = action_names;
+  own.gamma = Q(gamma) / 10;
+  own.transitions.assign(static_cast<std::size_t>(S * A), {});
+  own.rewards.assign(static_cast<std::size_t>(S * A), Q(0));
+  if (terminal >= 0) {
+    own.terminal.assign(static_cast<std::size_t>(S), 0);
+    own.terminal[static_cast<std::size_t>(terminal)] = 1;
+  }
   for (int s = 0; s < S; ++s) {
     if (s == terminal) {
-      for (int a = 0; a < A; ++a) next[static_cast<std::size_t>(s)][static_cast<std::size_t>(a)] = {s};
+      for (int a = 0; a < A; ++a) {
+        next[static_cast<std::size_t>(s)][static_cast<std::size_t>(a)] = {s};
+        own.transitions[static_cast<std::size_t>(s * A + a)].push_back({s, Q(1)});
+      }
       continue;
     }
     const int always = uniform(0, A - 1);
@@ -77,8 +99,12 @@ inline Recorded random_recorded(RecordedKind kind, std::uint64_t seed) {
           j["transitions"][name('s', s)][name('a', a)][name('s', t)] =
               fraction(counts[static_cast<std::size_t>(t)], den);
           next[static_cast<std::size_t>(s)][static_cast<std::size_t>(a)].push_back(t);
+          own.transitions[static_cast<std::size_t>(s * A + a)].push_back(
+              {t, Q(counts[static_cast<std::size_t>(t)]) / den});
         }
-      j["rewards"][name('s', s)][name('a', a)] = rewards[static_cast<std::size_t>(uniform(0, 6))];
+      const int r = uniform(0, 6);
+      j["rewards"][name('s', s)][name('a', a)] = rewards[static_cast<std::size_t>(r)];
+      own.rewards[static_cast<std::size_t>(s * A + a)] = reward_values[static_cast<std::size_t>(r)];
     }
   }
   auto available = [&](int s) {
@@ -180,6 +206,8 @@ inline Recorded random_recorded(RecordedKind kind, std::uint64_t seed) {
     }
   }
   out.json = j.dump();
+  out.mdp = std::move(own);
+  out.h = h, out.n = n;
   return out;
 }
 

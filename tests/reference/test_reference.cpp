@@ -169,11 +169,13 @@ void compare_data(Comparison& c, const Mdp<Q>& mdp, const DataDistribution<Q>& d
   });
 }
 
-// Everything of one instance; `law` is the reference's reading of the data.
-void compare_instance(Comparison& c, Tally& tally, const Instance<Q>& instance, const reference::DataLaw& law) {
+// Everything of one instance; `law` is the reference's reading of the data,
+// `own` its MDP (the product's by default).
+void compare_instance(Comparison& c, Tally& tally, const Instance<Q>& instance, const reference::DataLaw& law,
+                      const Mdp<Q>* own = nullptr) {
   const auto& mdp = instance.mdp;
   const int h = instance.h, n = instance.n, L = instance.segment_length();
-  const auto ref = reference::compute(mdp, law, h, n);
+  const auto ref = reference::compute(own ? *own : mdp, law, h, n);
   ++tally.compared;
   if (ref.chunked_defined) ++tally.closed;
   if (!ref.open_loop_defined) ++tally.open_loop_undefined;
@@ -243,7 +245,8 @@ void compare_instance(Comparison& c, Tally& tally, const Instance<Q>& instance, 
 
   // A separate D*: its own P_D*, P°_D*, OLC and V~_ac (it need not be closed).
   if (instance.data_star) {
-    const auto star = reference::compute(mdp, reference::law_of(mdp, *instance.data_star), h, n);
+    const auto star =
+        reference::compute(own ? *own : mdp, reference::law_of(own ? *own : mdp, *instance.data_star), h, n);
     compare_data(c, mdp, *instance.data_star, star, h, L, "D*");
     c.attempt("V~_ac", star.v_ac && star.v_ac->defined, [&] {
       compare_executed(c, cloned_chunk_policy_value(mdp, *instance.data_star, h), *star.v_ac, "V~_ac");
@@ -338,10 +341,12 @@ TEST(Reference, SparseRecordedAndComponents) {
         continue;
       }
       Comparison c;
+      c.equal(instance.h, recorded.h, "h as read");
+      c.equal(instance.n, recorded.n, "n as read");
       try {
-        const auto law = kind == reference::RecordedKind::components ? reference::law_of(instance.mdp, instance.data)
+        const auto law = kind == reference::RecordedKind::components ? reference::law_of(recorded.mdp, instance.data)
                                                                      : reference::windows_law(recorded.windows);
-        compare_instance(c, tally, instance, law);
+        compare_instance(c, tally, instance, law, &recorded.mdp);
       } catch (const reference::Unsupported&) {
         ++tally.skipped;
         continue;
