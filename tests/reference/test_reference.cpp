@@ -136,23 +136,27 @@ void compare_data(Comparison& c, const Mdp<Q>& mdp, const DataDistribution<Q>& d
       c.equal(at.weak_eps, terms.weak_eps, where + " weak eps_h");
       c.equal(at.strong_eps, terms.strong_eps, where + " strong eps_h");
       // The witnesses attain the value: h' for weak; h' and, for a chunk term, the chunk for strong.
-      if (at.weak_step == 0)
-        c.equal(terms.weak_eps, Q(0), where + " weak witness h' = 0 but eps");
-      else if (at.weak_step < 1 || at.weak_step > h)
+      if (at.weak_step == 0) {
+        if (terms.weak_eps != 0)
+          c.fail(where + ": weak witness h' = 0 but the reference's eps is " + show(terms.weak_eps));
+      } else if (at.weak_step < 1 || at.weak_step > h) {
         c.fail(where + ": weak witness h' = " + std::to_string(at.weak_step) + " out of range");
-      else
-        c.equal(terms.weak[static_cast<std::size_t>(at.weak_step)], terms.weak_eps,
-                where + " weak term at the witness h' = " + std::to_string(at.weak_step));
+      } else if (terms.weak[static_cast<std::size_t>(at.weak_step)] != terms.weak_eps) {
+        c.fail(where + ": at the product's weak witness h' = " + std::to_string(at.weak_step) +
+               " the reference's term is " + show(terms.weak[static_cast<std::size_t>(at.weak_step)]) +
+               ", not eps = " + show(terms.weak_eps));
+      }
       if (at.strong_chunk.empty()) {
         c.equal(at.strong_eps, at.weak_eps, where + " strong witness is the weak term but eps");
         c.equal(at.strong_step, at.weak_step, where + " strong witness h'");
       } else if (!terms.strong.count(at.strong_chunk) || at.strong_step < 1 || at.strong_step > h) {
         c.fail(where + ": strong witness " + show(at.strong_chunk) + ", h' = " + std::to_string(at.strong_step) +
                " is not a supported chunk and step");
-      } else {
-        c.equal(terms.strong.at(at.strong_chunk)[static_cast<std::size_t>(at.strong_step)], terms.strong_eps,
-                where + " strong term at the witness " + show(at.strong_chunk) +
-                    ", h' = " + std::to_string(at.strong_step));
+      } else if (terms.strong.at(at.strong_chunk)[static_cast<std::size_t>(at.strong_step)] != terms.strong_eps) {
+        c.fail(where + ": at the product's strong witness " + show(at.strong_chunk) +
+               ", h' = " + std::to_string(at.strong_step) + " the reference's term is " +
+               show(terms.strong.at(at.strong_chunk)[static_cast<std::size_t>(at.strong_step)]) +
+               ", not eps = " + show(terms.strong_eps));
       }
       weak = std::max(weak, terms.weak_eps), strong = std::max(strong, terms.strong_eps);
     }
