@@ -225,6 +225,7 @@ inline std::map<std::vector<int>, Q> chunk_law(const PathLaw& law) {
 // nullopt when blind execution of a supported chunk plays an unavailable action.
 inline std::optional<PathLaw> open_loop_law(const Mdp<Q>& mdp, const PathLaw& law) {
   PathLaw out;
+  if (law.empty()) return out;
   for (const auto& [chunk, p] : chunk_law(law)) {
     const int start = law.begin()->first.states[0];
     if (!blind_paths(mdp, start, chunk, p, out)) return std::nullopt;
@@ -265,6 +266,7 @@ inline OlcTerms olc_terms(const Mdp<Q>& mdp, const PathLaw& data, const PathLaw&
       total_variation(o.state[static_cast<std::size_t>(h)], d.state[static_cast<std::size_t>(h)]);
   for (const auto& t : out.weak) out.weak_eps = std::max(out.weak_eps, t);
   out.strong_eps = out.weak_eps;
+  if (data.empty()) return out;
   const int start = data.begin()->first.states[0];
   for (const auto& [chunk, p] : chunk_law(data)) {
     // P_D(s_{t+h'} | s_t, a_{t:t+h}): the paths playing exactly this chunk.

@@ -47,20 +47,25 @@ struct Comparison {
       errors.push_back(what + ": product " + show(product) + ", reference " + show(reference));
   }
   void fail(const std::string& what) { errors.push_back(what); }
-  // Runs `f`, which compares a quantity; the product must throw
-  // UndefinedQuantity exactly when the reference says it does not exist
-  // (either way when `may_refuse`).
-  template <class F>
-  bool attempt(const std::string& what, bool defined, F f, bool may_refuse = false) {
+  // The product's `compute` must throw UndefinedQuantity exactly when the
+  // reference says the quantity does not exist (either way when
+  // `may_refuse`); where both compute it, `compare` gets the product's value.
+  template <class Compute, class Compare>
+  bool attempt(const std::string& what, bool defined, Compute compute, Compare compare, bool may_refuse = false) {
+    std::optional<decltype(compute())> value;
     try {
-      f();
+      value.emplace(compute());
     } catch (const UndefinedQuantity& e) {
       if (defined && !may_refuse)
         fail(what + ": the product says undefined (" + e.what() + "), the reference computes it");
       return false;
     }
-    if (!defined) fail(what + ": the product computes it, the reference says it is undefined");
-    return defined;
+    if (!defined) {
+      fail(what + ": the product computes it, the reference says it is undefined");
+      return false;
+    }
+    compare(*value);
+    return true;
   }
 };
 
@@ -118,59 +123,61 @@ void compare_data(Comparison& c, const Mdp<Q>& mdp, const DataDistribution<Q>& d
     compare_marginals(c, data_marginals(mdp, data, s, h), ref.data_h.at(s), h, at + " P_D over h");
     compare_marginals(c, data_marginals(mdp, data, s, L), ref.data_full.at(s), L, at + " P_D over L");
     const auto& open = ref.open_loop.at(s);
-    c.attempt(at + " P°_D", open.has_value(),
-              [&] { compare_marginals(c, open_loop_marginals(mdp, data, s, h), *open, h, at + " P°_D"); });
+    c.attempt(
+        at + " P°_D", open.has_value(), [&] { return open_loop_marginals(mdp, data, s, h); },
+        [&](const SegmentMarginals<Q>& m) { compare_marginals(c, m, *open, h, at + " P°_D"); });
   }
-  c.attempt(name + " OLC", ref.open_loop_defined, [&] {
-    auto olc = open_loop_consistency(mdp, data, h);
-    std::vector<int> states;
-    for (const auto& [s, at] : olc.per_state) states.push_back(s);
-    std::vector<int> expected;
-    for (const auto& [s, p] : ref.start) expected.push_back(s);
-    c.equal(states, expected, name + " OLC states");
-    if (states != expected) return;
-    Q weak(0), strong(0);
-    for (const auto& [s, at] : olc.per_state) {
-      const auto& terms = ref.olc.at(s);
-      const std::string where = name + " OLC at s_t = " + std::to_string(s);
-      c.equal(at.weak_eps, terms.weak_eps, where + " weak eps_h");
-      c.equal(at.strong_eps, terms.strong_eps, where + " strong eps_h");
-      // The witnesses attain the value: h' for weak; h' and, for a chunk term, the chunk for strong.
-      if (at.weak_step == 0) {
-        if (terms.weak_eps != 0)
-          c.fail(where + ": weak witness h' = 0 but the reference's eps is " + show(terms.weak_eps));
-      } else if (at.weak_step < 1 || at.weak_step > h) {
-        c.fail(where + ": weak witness h' = " + std::to_string(at.weak_step) + " out of range");
-      } else if (terms.weak[static_cast<std::size_t>(at.weak_step)] != terms.weak_eps) {
-        c.fail(where + ": at the product's weak witness h' = " + std::to_string(at.weak_step) +
-               " the reference's term is " + show(terms.weak[static_cast<std::size_t>(at.weak_step)]) +
-               ", not eps = " + show(terms.weak_eps));
-      }
-      if (at.strong_chunk.empty()) {
-        c.equal(at.strong_eps, at.weak_eps, where + " strong witness is the weak term but eps");
-        c.equal(at.strong_step, at.weak_step, where + " strong witness h'");
-      } else if (!terms.strong.count(at.strong_chunk) || at.strong_step < 1 || at.strong_step > h) {
-        c.fail(where + ": strong witness " + show(at.strong_chunk) + ", h' = " + std::to_string(at.strong_step) +
-               " is not a supported chunk and step");
-      } else if (terms.strong.at(at.strong_chunk)[static_cast<std::size_t>(at.strong_step)] != terms.strong_eps) {
-        c.fail(where + ": at the product's strong witness " + show(at.strong_chunk) +
-               ", h' = " + std::to_string(at.strong_step) + " the reference's term is " +
-               show(terms.strong.at(at.strong_chunk)[static_cast<std::size_t>(at.strong_step)]) +
-               ", not eps = " + show(terms.strong_eps));
-      }
-      weak = std::max(weak, terms.weak_eps), strong = std::max(strong, terms.strong_eps);
-    }
-    c.equal(olc.weak_eps, weak, name + " weak eps_h");
-    c.equal(olc.strong_eps, strong, name + " strong eps_h");
-    if (olc.per_state.count(olc.weak_state))
-      c.equal(olc.per_state.at(olc.weak_state).weak_eps, weak, name + " weak eps_h at its witness state");
-    else
-      c.fail(name + ": weak witness state outside the support");
-    if (olc.per_state.count(olc.strong_state))
-      c.equal(olc.per_state.at(olc.strong_state).strong_eps, strong, name + " strong eps_h at its witness state");
-    else
-      c.fail(name + ": strong witness state outside the support");
-  });
+  c.attempt(
+      name + " OLC", ref.open_loop_defined, [&] { return open_loop_consistency(mdp, data, h); },
+      [&](const OlcResult<Q>& olc) {
+        std::vector<int> states;
+        for (const auto& [s, at] : olc.per_state) states.push_back(s);
+        std::vector<int> expected;
+        for (const auto& [s, p] : ref.start) expected.push_back(s);
+        c.equal(states, expected, name + " OLC states");
+        if (states != expected) return;
+        Q weak(0), strong(0);
+        for (const auto& [s, at] : olc.per_state) {
+          const auto& terms = ref.olc.at(s);
+          const std::string where = name + " OLC at s_t = " + std::to_string(s);
+          c.equal(at.weak_eps, terms.weak_eps, where + " weak eps_h");
+          c.equal(at.strong_eps, terms.strong_eps, where + " strong eps_h");
+          // The witnesses attain the value: h' for weak; h' and, for a chunk term, the chunk for strong.
+          if (at.weak_step == 0) {
+            if (terms.weak_eps != 0)
+              c.fail(where + ": weak witness h' = 0 but the reference's eps is " + show(terms.weak_eps));
+          } else if (at.weak_step < 1 || at.weak_step > h) {
+            c.fail(where + ": weak witness h' = " + std::to_string(at.weak_step) + " out of range");
+          } else if (terms.weak[static_cast<std::size_t>(at.weak_step)] != terms.weak_eps) {
+            c.fail(where + ": at the product's weak witness h' = " + std::to_string(at.weak_step) +
+                   " the reference's term is " + show(terms.weak[static_cast<std::size_t>(at.weak_step)]) +
+                   ", not eps = " + show(terms.weak_eps));
+          }
+          if (at.strong_chunk.empty()) {
+            c.equal(at.strong_eps, at.weak_eps, where + " strong witness is the weak term but eps");
+            c.equal(at.strong_step, at.weak_step, where + " strong witness h'");
+          } else if (!terms.strong.count(at.strong_chunk) || at.strong_step < 1 || at.strong_step > h) {
+            c.fail(where + ": strong witness " + show(at.strong_chunk) + ", h' = " + std::to_string(at.strong_step) +
+                   " is not a supported chunk and step");
+          } else if (terms.strong.at(at.strong_chunk)[static_cast<std::size_t>(at.strong_step)] != terms.strong_eps) {
+            c.fail(where + ": at the product's strong witness " + show(at.strong_chunk) +
+                   ", h' = " + std::to_string(at.strong_step) + " the reference's term is " +
+                   show(terms.strong.at(at.strong_chunk)[static_cast<std::size_t>(at.strong_step)]) +
+                   ", not eps = " + show(terms.strong_eps));
+          }
+          weak = std::max(weak, terms.weak_eps), strong = std::max(strong, terms.strong_eps);
+        }
+        c.equal(olc.weak_eps, weak, name + " weak eps_h");
+        c.equal(olc.strong_eps, strong, name + " strong eps_h");
+        if (olc.per_state.count(olc.weak_state))
+          c.equal(olc.per_state.at(olc.weak_state).weak_eps, weak, name + " weak eps_h at its witness state");
+        else
+          c.fail(name + ": weak witness state outside the support");
+        if (olc.per_state.count(olc.strong_state))
+          c.equal(olc.per_state.at(olc.strong_state).strong_eps, strong, name + " strong eps_h at its witness state");
+        else
+          c.fail(name + ": strong witness state outside the support");
+      });
 }
 
 // Everything of one instance; `law` is the reference's reading of the data,
@@ -200,9 +207,8 @@ void compare_instance(Comparison& c, Tally& tally, const Instance<Q>& instance, 
   // chunk out blind, so it refuses where P°_D is undefined: accepted there
   // (and counted), compared everywhere else.
   const bool refused = !c.attempt(
-      "Qhat+_ac", ref.chunked_defined,
-      [&] {
-        auto fp = chunked_fixed_point(mdp, instance.data, h);
+      "Qhat+_ac", ref.chunked_defined, [&] { return chunked_fixed_point(mdp, instance.data, h); },
+      [&](ChunkedFixedPoint<Q>& fp) {
         for (const auto& [s, rows] : ref.chunks) {
           const std::string at = " at s_t = " + std::to_string(s);
           std::map<std::vector<int>, Q> probability, expected_probability, expected_q;
@@ -217,44 +223,51 @@ void compare_instance(Comparison& c, Tally& tally, const Instance<Q>& instance, 
         }
         c.equal(static_cast<int>(fp.chunks.size()), static_cast<int>(ref.chunks.size()), "Qhat+_ac states");
         const bool v_plus_defined = ref.v_plus_ac && ref.v_plus_ac->defined;
-        c.attempt("V+_ac", v_plus_defined, [&] {
-          auto v = chunk_policy_value(mdp, fp.best, h);
-          compare_executed(c, v, *ref.v_plus_ac, "V+_ac");
-          if (!ref.v_plus_ac->uncovered.empty()) ++tally.uncovered;
-        });
+        c.attempt(
+            "V+_ac", v_plus_defined, [&] { return chunk_policy_value(mdp, fp.best, h); },
+            [&](const ExecutedValue<Q>& v) {
+              compare_executed(c, v, *ref.v_plus_ac, "V+_ac");
+              if (!ref.v_plus_ac->uncovered.empty()) ++tally.uncovered;
+            });
         compare_executed(c, closed_loop_value(mdp, first_actions(fp.best)), *ref.v_bullet, "V-bullet");
       },
       !ref.open_loop_defined);
   if (refused && ref.chunked_defined) ++tally.chunked_refused;
 
   // V*_ac, unpruned over every chunk of A^h (corollary:vb).
-  c.attempt("V*_ac", ref.v_star_ac.defined, [&] { c.equal(optimal_chunk_value(mdp, h).V, ref.v_star_ac.hi, "V*_ac"); });
+  c.attempt(
+      "V*_ac", ref.v_star_ac.defined, [&] { return optimal_chunk_value(mdp, h); },
+      [&](const OptimalChunkValues<Q>& v) { c.equal(v.V, ref.v_star_ac.hi, "V*_ac"); });
 
   // Qhat+_n, pi+_n, Vhat+_n and V+_n (eq:nsp).
-  c.attempt("Qhat+_n", ref.nstep_defined, [&] {
-    auto nstep = nstep_fixed_point(mdp, instance.data, n);
-    c.equal(nstep.Q, ref.q_plus_n, "Qhat+_n");
-    c.equal(nstep.V, ref.vhat_plus_n, "Vhat+_n");
-    std::map<int, std::vector<int>> best;
-    for (const auto& [s, list] : nstep.best) best[s] = sorted(list);
-    c.equal(best, ref.pi_plus_n, "pi+_n");
-    compare_executed(c, closed_loop_value(mdp, nstep.best), ref.v_plus_n, "V+_n");
-  });
+  c.attempt(
+      "Qhat+_n", ref.nstep_defined, [&] { return nstep_fixed_point(mdp, instance.data, n); },
+      [&](const NStepFixedPoint<Q>& nstep) {
+        c.equal(nstep.Q, ref.q_plus_n, "Qhat+_n");
+        c.equal(nstep.V, ref.vhat_plus_n, "Vhat+_n");
+        std::map<int, std::vector<int>> best;
+        for (const auto& [s, list] : nstep.best) best[s] = sorted(list);
+        c.equal(best, ref.pi_plus_n, "pi+_n");
+        compare_executed(c, closed_loop_value(mdp, nstep.best), ref.v_plus_n, "V+_n");
+      });
 
   // Vhat_ac and V_ac (thm:bcvbias).
-  c.attempt("Vhat_ac", ref.vhat_ac_defined,
-            [&] { c.equal(behaviour_chunk_value(mdp, instance.data, h), ref.vhat_ac, "Vhat_ac"); });
-  c.attempt("V_ac", ref.v_ac && ref.v_ac->defined,
-            [&] { compare_executed(c, cloned_chunk_policy_value(mdp, instance.data, h), *ref.v_ac, "V_ac"); });
+  c.attempt(
+      "Vhat_ac", ref.vhat_ac_defined, [&] { return behaviour_chunk_value(mdp, instance.data, h); },
+      [&](const std::map<int, Q>& v) { c.equal(v, ref.vhat_ac, "Vhat_ac"); });
+  c.attempt(
+      "V_ac", ref.v_ac && ref.v_ac->defined, [&] { return cloned_chunk_policy_value(mdp, instance.data, h); },
+      [&](const ExecutedValue<Q>& v) { compare_executed(c, v, *ref.v_ac, "V_ac"); });
 
   // A separate D*: its own P_D*, P°_D*, OLC and V~_ac (it need not be closed).
   if (instance.data_star) {
     const auto star =
         reference::compute(own ? *own : mdp, reference::law_of(own ? *own : mdp, *instance.data_star), h, n);
     compare_data(c, mdp, *instance.data_star, star, h, L, "D*");
-    c.attempt("V~_ac", star.v_ac && star.v_ac->defined, [&] {
-      compare_executed(c, cloned_chunk_policy_value(mdp, *instance.data_star, h), *star.v_ac, "V~_ac");
-    });
+    c.attempt(
+        "V~_ac", star.v_ac && star.v_ac->defined,
+        [&] { return cloned_chunk_policy_value(mdp, *instance.data_star, h); },
+        [&](const ExecutedValue<Q>& v) { compare_executed(c, v, *star.v_ac, "V~_ac"); });
   }
 }
 
