@@ -223,7 +223,7 @@ for i in "${selected[@]}"; do
     status=$?
     if [[ $status -ne 0 ]]; then
       result[$id]="killed"
-      [[ $status -eq 124 ]] && t+=" (timeout)"
+      if [[ $status -eq 124 ]]; then t+=" (timeout)"; elif [[ $status -gt 128 ]]; then t+=" (crash)"; fi
       by[$id]+="${by[$id]:+ }$t"
       [[ $keep_going -eq 1 ]] || break
     fi
