@@ -1,4 +1,4 @@
-// Scale benchmarks (design.md "Scale"), in double: what needs no chunks on a
+// Scale benchmarks, in double: what needs no chunks on a
 // generated MDP with 10^5 states and 10^6 transitions, and the chunked
 // quantities on h = 8 to 12 with tens of thousands of supported chunks.
 // Run: ./build/bench/bench_kernel  (figures in docs/performance.md)

@@ -1,5 +1,5 @@
 // A finite MDP (S, A, T, r, gamma). An action absent from a state's
-// transitions is unavailable there (design.md, as in PRISM and Storm).
+// transitions is unavailable there (docs/input-format.md, as in PRISM and Storm).
 #pragma once
 
 #include <map>

@@ -1,4 +1,4 @@
-// Work over start states in parallel (design.md "Scale"): the per-state
+// Work over start states in parallel (docs/performance.md): the per-state
 // computations are independent. Results keep their order; the first
 // exception (an InputError, say) is rethrown in the caller.
 #pragma once

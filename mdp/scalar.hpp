@@ -1,5 +1,5 @@
 // Scalar types and exact number parsing. Every quantity is computed in one
-// scalar chosen at run time (design.md "Arithmetic"): exact rationals on GMP,
+// scalar chosen at run time: exact rationals on GMP,
 // MPFR floats of run-time precision, or double.
 #pragma once
 

@@ -18,7 +18,7 @@ struct IndexEntry {
   std::string plan;        // how the rows were made ("grid ..." or "N instances from seed S")
 };
 
-// The results of design.md's table, in its order (the index says which have no sweep yet).
+// The results of the paper's theory sections, in the paper's order (the index says which have no sweep yet).
 const std::vector<std::string>& design_labels();
 
 std::string index_markdown(const std::vector<IndexEntry>& entries);

@@ -1,5 +1,5 @@
 // Sweeps: bound versus actual, one row per point, for every result of the
-// paper by label (issue 7). A tightness sweep evaluates a construction over a
+// paper by label. A tightness sweep evaluates a construction over a
 // parameter grid; a bound sweep evaluates N seeded random instances that meet
 // the result's hypotheses, each hypothesis constant computed by the kernel on
 // the instance. Everything is exact (Rational): "bound", "actual" and "ratio"

@@ -1,4 +1,4 @@
-// Sweeps of the lemmas of the appendix ("as stated", design.md's table):
+// Sweeps of the lemmas of the appendix ("as stated" in the paper):
 // the utility lemmas on seeded random exact distributions, and lemma:ns,
 // lemma:ss-bound, lemma:opt-mono on random instances.
 #include <random>

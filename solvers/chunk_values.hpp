@@ -1,4 +1,4 @@
-// The values of the theory (design.md "The objects, precisely"): the
+// The values of the theory: the
 // behaviour chunk value Vhat_ac and its policy's true value V_ac
 // (thm:bcvbias), the chunked Bellman optimality fixed point Qhat+_ac / pi+_ac
 // (eq:acp), the optimal open-loop chunk value V*_ac (corollary:vb), and the

@@ -1,4 +1,4 @@
-# Issue 7: sweeps, plots and index through olc_sweep (label: reports).
+# Sweeps, plots and index through olc_sweep (label: reports).
 # `olc_sweep --all` runs once as a ctest fixture; the suites read its files.
 add_executable(test_sweep reports/test_sweep.cpp)
 target_link_libraries(test_sweep PRIVATE olc_reports GTest::gtest)

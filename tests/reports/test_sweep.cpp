@@ -1,4 +1,4 @@
-// The sweeps, plots and index of issue 7, through the olc_sweep program:
+// The sweeps, plots and index, through the olc_sweep program:
 // `olc_sweep --all` runs once (every default sweep) and the suites read its
 // files; a small grid, the plots, bad options and Ctrl-C are checked on
 // their own runs.
