@@ -136,7 +136,8 @@ run_target() {
   (cd "$build/tests" && timeout "$timeout_seconds" "$bin" --gtest_brief=1) >> "$log" 2>&1
 }
 
-# Baselines: each target must build and pass unmutated (cached per commit).
+# Baselines: each target must build and pass unmutated (cached per commit;
+# a build that fails, perhaps interrupted, is not cached).
 commit=$(git rev-parse HEAD)
 baseline_file=$build/baseline-$commit.txt
 touch "$baseline_file"
@@ -145,7 +146,8 @@ baseline() {
   state=$(awk -v t="$target" '$1 == t { print $2 }' "$baseline_file")
   if [[ -z $state ]]; then
     echo "  baseline: $target" >&2
-    if build_target "$target" && run_target "$target"; then state=pass; else state=fail; fi
+    build_target "$target" || return 1
+    if run_target "$target"; then state=pass; else state=fail; fi
     echo "$target $state" >> "$baseline_file"
   fi
   [[ $state == pass ]]
