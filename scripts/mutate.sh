@@ -160,7 +160,7 @@ affected_targets() {
   python3 - "$build/compile_commands.json" "$root" "$file" << 'EOF'
 import json, os, re, shlex, subprocess, sys
 commands, root, file = sys.argv[1], sys.argv[2], sys.argv[3]
-target_of = re.compile(r"tests/CMakeFiles/([^/]+)\.dir/")
+target_of = re.compile(r"CMakeFiles/(test_[^/]+)\.dir/")
 out = set()
 for entry in json.load(open(commands)):
     m = target_of.search(entry.get("output", "") or entry["command"])
