@@ -34,14 +34,43 @@ endif()
 # olc/version.hpp: the project version and the git commit at configure time.
 include(cmake/version.cmake)
 
-add_library(olc_kernel mdp/scalar.cpp mdp/json_io.cpp)
+# The kernel, one library per layer (docs/architecture.md): each links only
+# the layer below, and tests/layering checks that no header includes upward.
+# Every template entry point is compiled once per scalar in its .cpp.
+add_custom_target(olc_layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P
+                                          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake
+                  COMMENT "Checking that no include runs up the layers")
+add_library(olc_mdp ${OLC_GENERATED_INCLUDE_DIR}/olc/version.cpp mdp/scalar.cpp mdp/json_io.cpp mdp/distributions.cpp mdp/validate.cpp mdp/chunk_limit.cpp)
+target_include_directories(olc_mdp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                          $<BUILD_INTERFACE:${OLC_GENERATED_INCLUDE_DIR}>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/olc>)
+target_compile_features(olc_mdp PUBLIC cxx_std_20)
+add_dependencies(olc_mdp olc_layering)
+target_link_libraries(olc_mdp PUBLIC Boost::headers nlohmann_json::nlohmann_json olc::mpfr olc::gmp)
+
+add_library(olc_solvers solvers/semi_mdp.cpp solvers/optimal.cpp solvers/chunk_choice.cpp solvers/executed_value.cpp
+                        solvers/chunk_values.cpp)
+# Eigen (dense LU over the exact scalars) is used inside solvers/semi_mdp.cpp only.
+target_link_libraries(olc_solvers PUBLIC olc_mdp PRIVATE Eigen3::Eigen)
+
+add_library(olc_properties
+  properties/olc.cpp properties/variability.cpp properties/data_star.cpp properties/data_dynamics.cpp
+  properties/open_loop_mix.cpp properties/shortcuts.cpp properties/suboptimality.cpp properties/determinism.cpp
+  properties/facts.cpp properties/analysis.cpp properties/admissible.cpp
+  properties/results/common.cpp properties/results/corollary_vb.cpp properties/results/prop_comparetight.cpp
+  properties/results/thm_bcvbias.cpp properties/results/thm_compare.cpp properties/results/thm_ddyn_con.cpp
+  properties/results/thm_lottery.cpp properties/results/thm_optvar.cpp properties/results/thm_ssf_bound.cpp
+  properties/results/thm_suboptact.cpp properties/results/thm_suboptdqc.cpp)
+target_link_libraries(olc_properties PUBLIC olc_solvers)
+
+# olc::kernel: the whole kernel (instances, solvers, properties, constructions).
+add_library(olc_kernel INTERFACE)
 add_library(olc::kernel ALIAS olc_kernel)
-target_include_directories(olc_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                             $<BUILD_INTERFACE:${OLC_GENERATED_INCLUDE_DIR}>
-                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/olc>)
-target_compile_features(olc_kernel PUBLIC cxx_std_20)
-target_link_libraries(olc_kernel PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json olc::mpfr
-                                        olc::gmp)
+target_link_libraries(olc_kernel INTERFACE olc_properties)
+foreach(layer mdp solvers properties)
+  add_library(olc::${layer} ALIAS olc_${layer})
+  set_target_properties(olc_${layer} PROPERTIES EXPORT_NAME ${layer})
+endforeach()
 set_target_properties(olc_kernel PROPERTIES EXPORT_NAME kernel)
 
 add_executable(olc_check cli/olc_check.cpp)
@@ -50,10 +79,10 @@ target_link_libraries(olc_check PRIVATE olc_kernel CLI11::CLI11)
 # Importers (docs/importers.md): a library any tool can link, and olc_import.
 add_library(olc_importers mdp/import_common.cpp mdp/import_gymnasium.cpp mdp/import_mdptoolbox.cpp
                           mdp/import_prism.cpp mdp/import_behaviour.cpp)
-target_link_libraries(olc_importers PUBLIC olc_kernel)
+target_link_libraries(olc_importers PUBLIC olc_mdp)
 set_target_properties(olc_importers PROPERTIES EXPORT_NAME importers)
 add_executable(olc_import cli/olc_import.cpp)
-target_link_libraries(olc_import PRIVATE olc_importers CLI11::CLI11)
+target_link_libraries(olc_import PRIVATE olc_importers olc_kernel CLI11::CLI11)
 add_subdirectory(reports)
 
 # Always, so that a build directory switched to BUILD_TESTING=OFF no longer

@@ -243,7 +243,7 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
   if (options.json_output) {
     json out;
     out["format"] = "olc-report/1";
-    out["version"] = {{"olc", OLC_VERSION}, {"commit", OLC_GIT_COMMIT}};
+    out["version"] = {{"olc", OLC_VERSION}, {"commit", git_commit()}};
     out["scalar"] = options.scalar;
     out["gamma"] = value(mdp.gamma);
     out["h"] = instance.h;
@@ -469,7 +469,7 @@ int main(int argc, char** argv) {
       "(nothing else printed); 3 a result's computed "
       "hypotheses hold and its bound is certainly VIOLATED, beyond the certified error bound in the floating modes "
       "(a counterexample to the paper; never for a row undecided within rounding)."};
-  app.set_version_flag("--version", "olc_check " OLC_VERSION_STRING);
+  app.set_version_flag("--version", std::string("olc_check ") + version_string());
   Options options;
   app.add_option("file", options.file,
                  "instance in the olc-mdp/1 JSON format (docs/input-format.md); - reads standard input")

@@ -12,6 +12,7 @@
 #include "mdp/import_mdptoolbox.hpp"
 #include "mdp/import_prism.hpp"
 #include "mdp/json_io.hpp"
+#include "properties/admissible.hpp"
 
 namespace {
 

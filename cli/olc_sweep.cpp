@@ -394,7 +394,7 @@ int main(int argc, char** argv) {
       "  olc_sweep thm:suboptact --random 200 --seed 7 --states 2:6 -o subopt.csv --plot\n"
       "  olc_sweep --all --out reports/sweeps",
       "olc_sweep"};
-  app.set_version_flag("--version", "olc_sweep " OLC_VERSION_STRING);
+  app.set_version_flag("--version", std::string("olc_sweep ") + version_string());
   app.add_option("label", o.label, "the result's label in the paper, e.g. thm:bcvbias (see --list)");
   app.add_option("--grid", o.grid,
                  "tightness: a parameter's values, name=lo:hi:step (inclusive, exact: 0:1/2:1/10), name=v1,v2,... "

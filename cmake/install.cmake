@@ -1,5 +1,6 @@
 # `cmake --install build [--prefix DIR]`: olc_check, olc_sweep and olc_import,
-# the libraries olc_kernel, olc_reports and olc_importers with their headers,
+# the libraries (olc_mdp, olc_solvers, olc_properties, olc_reports,
+# olc_importers; olc_kernel is all of the kernel) with their headers,
 # and the CMake package: find_package(olc) gives olc::kernel (and
 # olc::reports, olc::importers).
 include(CMakePackageConfigHelpers)
@@ -11,13 +12,13 @@ set(OLC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/olc CACHE STRING
 set(OLC_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/olc)
 
 install(TARGETS olc_check olc_sweep olc_import RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS olc_kernel olc_reports olc_importers
+install(TARGETS olc_mdp olc_solvers olc_properties olc_kernel olc_reports olc_importers
         EXPORT olcTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The kernel is header-only apart from scalar.cpp and json_io.cpp: every header
-# of its folders is public.
+# Every header of the kernel's folders is public (the bodies are compiled into
+# the layer libraries).
 install(DIRECTORY mdp solvers properties constructions
         DESTINATION ${OLC_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp")

@@ -1,4 +1,4 @@
-# Writes ${OLC_GENERATED_INCLUDE_DIR}/olc/version.hpp: the project version and
+# Writes ${OLC_GENERATED_INCLUDE_DIR}/olc/version.hpp and version.cpp: the project version and
 # the commit `git describe --always --dirty` gives when the source is a git
 # checkout ("unknown" otherwise, e.g. from a tarball). Computed when CMake
 # configures (scripts/bootstrap.sh configures on every run), so a commit made
@@ -21,3 +21,6 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/.git)  # a directory, or a file in a git worktre
 endif()
 message(STATUS "olc ${PROJECT_VERSION} (commit ${OLC_GIT_COMMIT})")
 configure_file(${CMAKE_CURRENT_LIST_DIR}/version.hpp.in ${OLC_GENERATED_INCLUDE_DIR}/olc/version.hpp @ONLY)
+# The commit goes into a .cpp of its own (compiled into olc_mdp): configure_file
+# rewrites it only when the commit changed, and then only it recompiles.
+configure_file(${CMAKE_CURRENT_LIST_DIR}/version.cpp.in ${OLC_GENERATED_INCLUDE_DIR}/olc/version.cpp @ONLY)

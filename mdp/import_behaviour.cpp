@@ -5,8 +5,6 @@
 
 #include "mdp/json_io.hpp"
 #include "mdp/validate.hpp"
-#include "properties/data_star.hpp"
-#include "solvers/optimal.hpp"
 
 namespace olc {
 namespace {
@@ -291,14 +289,6 @@ Instance<Rational> with_episodes(const ImportedModel& model, const std::string& 
     episodes.push_back({{"states", out_states}, {"actions", out_actions}, {"weight", to_text(weight)}});
   }
   return assemble(mdp, options, {{"episodes", episodes}});
-}
-
-void check_imported(const Instance<Rational>& instance) {
-  const auto& mdp = instance.mdp;
-  check_support_closed(mdp, instance.data, instance.h);
-  for (int s : support_states(instance.data)) open_loop_marginals(mdp, instance.data, s, instance.h);
-  auto star = resolve_data_star(instance, optimal_values(mdp));
-  check_support_closed(mdp, star.data, instance.h);
 }
 
 }  // namespace olc

@@ -36,9 +36,4 @@ Instance<Rational> with_policy(const ImportedModel& model, const std::string& te
 Instance<Rational> with_episodes(const ImportedModel& model, const std::string& text, const std::string& file,
                                  const DataOptions& options);
 
-// What olc_check checks before it analyses: the support of D and of D* is
-// closed at s_{t+h}, and the data's chunks executed blind never meet an
-// unavailable action. Throws InputError with the JSON path in the instance.
-void check_imported(const Instance<Rational>& instance);
-
 }  // namespace olc

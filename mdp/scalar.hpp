@@ -18,6 +18,11 @@ using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_bac
 
 enum class ScalarKind { exact, mpfr, floating };
 
+// The scalars the kernel is compiled for, once each: every kernel .cpp ends
+// with M(, S) for each of them (explicit instantiations) and its header
+// declares M(extern, S) (docs/architecture.md).
+#define OLC_FOR_EACH_SCALAR(M, PREFIX) M(PREFIX, ::olc::Rational) M(PREFIX, ::olc::Mpfr) M(PREFIX, double)
+
 // Parses "3", "-2/7", "0.1", "1.5e-3" exactly; nullopt for anything else
 // (including inf, nan and a zero denominator).
 std::optional<Rational> parse_rational(const std::string& text);

@@ -22,40 +22,19 @@
 namespace olc {
 
 template <class S>
-std::vector<ResultRow<S>> theorem_panel(const Analysis<S>& a) {
-  std::vector<ResultRow<S>> rows{results::thm_bcvbias(a), results::corollary_vb(a), results::thm_ddyn_con(a)};
-  if (a.have_chunks)
-    for (auto row :
-         {results::thm_suboptact(a), results::thm_suboptdqc(a), results::thm_compare(a), results::thm_optvar(a),
-          results::thm_ssf_bound(a), results::thm_lottery(a), results::prop_comparetight(a)})
-      rows.push_back(std::move(row));
-  return rows;
-}
+std::vector<ResultRow<S>> theorem_panel(const Analysis<S>& a);
 
 template <class S>
-Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions& options = {}) {
-  auto a = compute_facts(instance, options);
-  a.theorems = theorem_panel(a);
-  return a;
-}
+Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions& options = {});
 
 template <class S>
-const ResultRow<S>* find_row(const Analysis<S>& a, const std::string& label) {
-  for (const auto& row : a.theorems)
-    if (row.label == label) return &row;
-  return nullptr;
-}
+const ResultRow<S>* find_row(const Analysis<S>& a, const std::string& label);
 
 // A row that rounding leaves undecided (its verdict or one of its
 // hypotheses): the floating modes re-decide it in exact arithmetic when the
 // instance is small enough (docs/verdicts.md).
 template <class S>
-bool needs_exact_recheck(const ResultRow<S>& row) {
-  if (row.verdict == Verdict::undecided) return true;
-  for (const auto& h : row.hypotheses)
-    if (h.holds == Truth::undecided) return true;
-  return false;
-}
+bool needs_exact_recheck(const ResultRow<S>& row);
 
 // The exact instance is small enough to re-check: few states and chunks.
 struct ExactRecheckLimits {
@@ -69,38 +48,21 @@ struct ExactRecheckLimits {
 // needed it or the instance is too large (the rows then stay undecided).
 template <class S>
 int recheck_exactly(Analysis<S>& a, const Instance<Rational>& exact, const AnalysisOptions& options,
-                    const ExactRecheckLimits& limits = {}) {
-  if constexpr (is_exact<S>()) {
-    return 0;
-  } else {
-    bool needed = false;
-    for (const auto& row : a.theorems) needed = needed || needs_exact_recheck(row);
-    if (!needed || exact.mdp.num_states() > limits.max_states || a.supported_chunks > limits.max_chunks) return 0;
-    const auto e = analyse_instance(exact, options);
-    int changed = 0;
-    for (auto& row : a.theorems) {
-      if (!needs_exact_recheck(row)) continue;
-      const auto* exact_row = find_row(e, row.label);
-      if (!exact_row || exact_row->hypotheses.size() != row.hypotheses.size()) continue;
-      for (std::size_t i = 0; i < row.hypotheses.size(); ++i) row.hypotheses[i].holds = exact_row->hypotheses[i].holds;
-      row.hypotheses_hold = exact_row->hypotheses_hold;
-      for (std::size_t i = 0; i < row.checks.size() && i < exact_row->checks.size(); ++i)
-        row.checks[i].verdict = exact_row->checks[i].verdict;
-      row.recheck =
-          std::string("undecided within rounding; re-checked in exact arithmetic: ") + verdict_text(exact_row->verdict);
-      row.verdict = exact_row->verdict;
-      ++changed;
-    }
-    return changed;
-  }
-}
+                    const ExactRecheckLimits& limits = {});
 
 // Exit status 3 of the tools: some row is a certain counterexample.
 template <class S>
-bool any_violated(const std::vector<ResultRow<S>>& rows) {
-  for (const auto& row : rows)
-    if (row.verdict == Verdict::violated) return true;
-  return false;
-}
+bool any_violated(const std::vector<ResultRow<S>>& rows);
+
+// Compiled once per scalar in properties/analysis.cpp.
+#define OLC_ANALYSIS_INSTANTIATIONS(PREFIX, S)                                                                  \
+  PREFIX template std::vector<ResultRow<S>> theorem_panel<S>(const Analysis<S>& a);                             \
+  PREFIX template Analysis<S> analyse_instance<S>(const Instance<S>& instance, const AnalysisOptions& options); \
+  PREFIX template const ResultRow<S>* find_row<S>(const Analysis<S>& a, const std::string& label);              \
+  PREFIX template bool needs_exact_recheck<S>(const ResultRow<S>& row);                                         \
+  PREFIX template int recheck_exactly<S>(Analysis<S> & a, const Instance<Rational>& exact,                      \
+                                         const AnalysisOptions& options, const ExactRecheckLimits& limits);     \
+  PREFIX template bool any_violated<S>(const std::vector<ResultRow<S>>& rows);
+OLC_FOR_EACH_SCALAR(OLC_ANALYSIS_INSTANTIATIONS, extern)
 
 }  // namespace olc

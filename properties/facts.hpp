@@ -36,20 +36,7 @@ struct RewardScale {
 };
 
 template <class S>
-RewardScale<S> reward_scale(const Mdp<S>& mdp) {
-  bool first = true;
-  S lo(0), hi(0);
-  for (int s = 0; s < mdp.num_states(); ++s)
-    for (int a = 0; a < mdp.num_actions(); ++a) {
-      if (!mdp.available(s, a)) continue;
-      const S& r = mdp.reward(s, a);
-      if (first || r < lo) lo = r;
-      if (first || r > hi) hi = r;
-      first = false;
-    }
-  if (lo >= S(0) && hi <= S(1)) return {};
-  return {lo, hi - lo, true};
-}
+RewardScale<S> reward_scale(const Mdp<S>& mdp);
 
 // Error bounds of the floating modes (docs/verdicts.md), all 0 in exact mode.
 // A probability the kernel computes goes through at most L + 2 rounds of
@@ -69,39 +56,7 @@ struct ErrorModel {
 };
 
 template <class S>
-ErrorModel<S> error_model(const Instance<S>& instance, std::uint64_t supported_chunks) {
-  ErrorModel<S> e;
-  if constexpr (!is_exact<S>()) {
-    const auto& mdp = instance.mdp;
-    std::vector<std::uint64_t> in_degree(static_cast<std::size_t>(mdp.num_states()), 0);
-    S r_max(0);
-    for (int s = 0; s < mdp.num_states(); ++s)
-      for (int a = 0; a < mdp.num_actions(); ++a) {
-        if (!mdp.available(s, a)) continue;
-        r_max = std::max(r_max, abs_value(mdp.reward(s, a)));
-        for (const auto& t : mdp.next(s, a)) ++in_degree[static_cast<std::size_t>(t.next)];
-      }
-    std::uint64_t fan = 0, segments = 0;
-    for (auto d : in_degree) fan = std::max(fan, d);
-    for (const auto* data : {&instance.data, instance.data_star ? &*instance.data_star : nullptr}) {
-      if (!data) continue;
-      for (const auto& c : data->components)
-        if (const auto* b = std::get_if<EmpiricalBehaviour<S>>(&c.behaviour)) segments += b->segments.size();
-    }
-    // Markov components recurse on (data state, open-loop state) pairs.
-    const double fan_in =
-        static_cast<double>((fan + 1) * (fan + 1)) * static_cast<double>(instance.data.components.size() + 1) +
-        static_cast<double>(segments + supported_chunks);
-    const S u = unit_roundoff<S>();
-    e.rho = u * S(static_cast<double>(instance.segment_length() + 2)) * S(fan_in + 3);
-    e.probability = S(4) * e.rho;
-    const S one_minus_gamma = S(1) - mdp.gamma;
-    const S v_max = r_max / one_minus_gamma;
-    e.value_input = S(2) * e.rho * v_max / one_minus_gamma;
-    e.value_scale = v_max + r_max;
-  }
-  return e;
-}
+ErrorModel<S> error_model(const Instance<S>& instance, std::uint64_t supported_chunks);
 
 struct AnalysisOptions {
   bool chunks = true;  // everything that enumerates chunks
@@ -179,84 +134,13 @@ bool attempt(Analysis<S>& a, const char* quantity, Stage stage) {
 }
 
 template <class S>
-Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& options = {}) {
-  const auto& mdp = instance.mdp;
-  const int h = instance.h, n = instance.n;
-  Analysis<S> a;
-  a.instance = &instance;
-  a.scale = reward_scale(mdp);
-  check_support_closed(mdp, instance.data, h);
-  a.support = support_states(instance.data);
-  if (options.chunks) a.supported_chunks = check_chunk_limit(mdp, instance.data, h, options.max_chunks);
-  a.errors = error_model(instance, a.supported_chunks);
-  // The chunk searches' node budget, saturating: 50 prefixes per supported chunk.
-  const std::uint64_t max_nodes = options.max_chunks > UINT64_MAX / 50 ? UINT64_MAX : options.max_chunks * 50;
-  attempt(a, "olc", [&] {
-    a.olc = open_loop_consistency(mdp, instance.data, h, {options.chunks, options.max_chunks});
-  });
-  a.optimal = optimal_values(mdp);
-  attempt(a, "Vhat_ac", [&] { a.vhat_ac = behaviour_chunk_value(mdp, instance.data, h, &a.vhat_ac_error); });
-  attempt(a, "V_ac", [&] { a.v_ac = cloned_chunk_policy_value(mdp, instance.data, h, max_nodes, "V_ac"); });
-  a.dynamics = data_dynamics(mdp, instance.data);
-  a.data_star = resolve_data_star(instance, a.optimal);
-  a.dynamics_star = data_dynamics(mdp, a.data_star.data);
-  // D* need not be closed: nothing computed from it is a fixed point over its
-  // own support (its OLC constants live on supp(P_D*(s_t)), V~_ac is a true
-  // value with chunk completions where D* says nothing).
-  a.data_star_optimal = collected_optimally(mdp, a.data_star.data, instance.segment_length(), a.optimal);
-  if (a.data_star_optimal.optimal == Truth::no) a.data_star_not_optimal = a.data_star_optimal.witness;
-  a.state_support_gap = state_support_gap(mdp, instance.data, a.data_star.data);
-  attempt(a, "olc_star", [&] {
-    a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.max_chunks});
-  });
-  attempt(a, "V~_ac", [&] { a.v_tilde_ac = cloned_chunk_policy_value(mdp, a.data_star.data, h, max_nodes, "V~_ac"); });
-  a.flagged = flagged_optimal_components(instance.data);
-  if (!a.flagged.components.empty())
-    a.flagged_optimal = collected_optimally(mdp, a.flagged, instance.segment_length(), a.optimal);
-  a.determinism = determinism(mdp);
-  a.suboptimality = data_suboptimality(mdp, instance.data, n, a.optimal.V, a.optimal.Q);
-  if (attempt(a, "Vhat+_n", [&] { a.nstep = nstep_fixed_point(mdp, instance.data, n); }))
-    a.v_plus_n = closed_loop_value(mdp, a.nstep.best);
-  else
-    a.not_evaluated.emplace("V+_n", a.not_evaluated.at("Vhat+_n"));
-  if (options.chunks) {
-    a.have_chunks = true;
-    attempt(a, "chunk_support",
-            [&] { a.chunk_support_gap = chunk_support_gap(mdp, instance.data, a.data_star.data, h); });
-    const bool fixed_point =
-        attempt(a, "Vhat+_ac", [&] { a.fixed_point = chunked_fixed_point(mdp, instance.data, h, options.max_chunks); });
-    if (fixed_point) {
-      attempt(a, "V+_ac", [&] {
-        a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best, h, max_nodes);
-        int tie_breaks = 0;
-        for (const auto& [s, ties] : a.fixed_point.best) {
-          if (ties.size() < 2 || a.v_plus_ac.exact_at(s)) continue;  // one value whatever the tie-break
-          for (const auto& chunk : ties) {
-            if (++tie_breaks > options.max_tie_breaks) break;
-            auto choices = a.fixed_point.best;
-            choices[s] = {chunk};
-            auto value = chunk_policy_value(mdp, choices, h, max_nodes);
-            a.v_plus_ac_by_tie[s].push_back(
-                {chunk, {value.lo[static_cast<std::size_t>(s)], value.hi[static_cast<std::size_t>(s)]}});
-          }
-        }
-      });
-      a.v_bullet = closed_loop_value(mdp, first_actions(a.fixed_point.best));
-    } else {
-      for (const char* q : {"V+_ac", "V-bullet"}) a.not_evaluated.emplace(q, a.not_evaluated.at("Vhat+_ac"));
-    }
-    attempt(a, "V*_ac", [&] { a.v_star_ac = optimal_chunk_value(mdp, h, max_nodes); });
-    a.local_variability = local_variability(mdp, instance.data, h, a.optimal.V);
-    attempt(a, "theta_G",
-            [&] { a.global_variability = global_variability(mdp, instance.data, h, a.optimal.V, options.max_chunks); });
-    attempt(a, "open_loop_mix", [&] {
-      a.open_loop_mix = open_loop_mix(mdp, instance.data, h);
-      if (a.open_loop_mix.decomposable)
-        a.olc_open_loop = open_loop_consistency(mdp, a.open_loop_mix.open_loop, h, {true, options.max_chunks});
-    });
-  }
-  a.shortcuts = stochastic_shortcuts(mdp, h, a.optimal.V, true);
-  return a;
-}
+Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& options = {});
+
+// Compiled once per scalar in properties/facts.cpp.
+#define OLC_FACTS_INSTANTIATIONS(PREFIX, S)                                                                  \
+  PREFIX template RewardScale<S> reward_scale<S>(const Mdp<S>& mdp);                                         \
+  PREFIX template ErrorModel<S> error_model<S>(const Instance<S>& instance, std::uint64_t supported_chunks); \
+  PREFIX template Analysis<S> compute_facts<S>(const Instance<S>& instance, const AnalysisOptions& options);
+OLC_FOR_EACH_SCALAR(OLC_FACTS_INSTANTIATIONS, extern)
 
 }  // namespace olc

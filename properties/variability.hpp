@@ -70,24 +70,10 @@ template <class S>
 using Frontier = std::map<int, Extremes<S>>;
 
 template <class S>
-void offer(Frontier<S>& into, int state, const SegmentPath<S>& hi, const SegmentPath<S>& lo) {
-  auto it = into.find(state);
-  if (it == into.end()) {
-    into.emplace(state, Extremes<S>{hi, lo});
-    return;
-  }
-  if (hi.value > it->second.max.value) it->second.max = hi;
-  if (lo.value < it->second.min.value) it->second.min = lo;
-}
+void offer(Frontier<S>& into, int state, const SegmentPath<S>& hi, const SegmentPath<S>& lo);
 
 template <class S>
-SegmentPath<S> extended(const SegmentPath<S>& p, int action, int next, const S& reward) {
-  SegmentPath<S> q = p;
-  q.actions.push_back(action);
-  q.states.push_back(next);
-  q.value += reward;
-  return q;
-}
+SegmentPath<S> extended(const SegmentPath<S>& p, int action, int next, const S& reward);
 
 // One step of the dynamic programme: from every frontier state, the actions
 // `allowed(state)` says are supported (each with the paths it extends), then
@@ -107,127 +93,31 @@ Frontier<S> step_frontier(const Mdp<S>& mdp, const Frontier<S>& frontier, const 
 }
 
 template <class S>
-Frontier<S> start_frontier(int start) {
-  SegmentPath<S> p{{start}, {}, S(0)};
-  return {{start, Extremes<S>{p, p}}};
-}
+Frontier<S> start_frontier(int start);
 
 // Adds gamma^h V*(s_{t+h}) and returns the overall (max path, min path), or
 // nullopt on an empty frontier.
 template <class S>
-std::optional<Extremes<S>> close_frontier(const Frontier<S>& frontier, const S& gh, const std::vector<S>& V) {
-  std::optional<Extremes<S>> out;
-  for (const auto& [x, ext] : frontier) {
-    const S tail = gh * V[static_cast<std::size_t>(x)];
-    SegmentPath<S> hi = ext.max, lo = ext.min;
-    hi.value += tail;
-    lo.value += tail;
-    if (!out) {
-      out = Extremes<S>{hi, lo};
-      continue;
-    }
-    if (hi.value > out->max.value) out->max = hi;
-    if (lo.value < out->min.value) out->min = lo;
-  }
-  return out;
-}
+std::optional<Extremes<S>> close_frontier(const Frontier<S>& frontier, const S& gh, const std::vector<S>& V);
 
 template <class S>
-void merge_extremes(std::optional<Extremes<S>>& into, const std::optional<Extremes<S>>& e) {
-  if (!e) return;
-  if (!into) {
-    into = e;
-    return;
-  }
-  if (e->max.value > into->max.value) into->max = e->max;
-  if (e->min.value < into->min.value) into->min = e->min;
-}
+void merge_extremes(std::optional<Extremes<S>>& into, const std::optional<Extremes<S>>& e);
 
 template <class S>
-std::vector<int> supported_actions(const ActionDistribution<S>& row) {
-  std::vector<int> out;
-  for (const auto& [a, q] : row)
-    if (q != S(0)) out.push_back(a);
-  return out;
-}
+std::vector<int> supported_actions(const ActionDistribution<S>& row);
 
 // A chunk (or its first h actions) rolled out through every T-possible path.
 template <class S>
-Frontier<S> rollout_frontier(const Mdp<S>& mdp, int start, const std::vector<int>& actions, int h) {
-  auto frontier = start_frontier<S>(start);
-  S discount(1);
-  for (int k = 0; k < h; ++k) {
-    const int a = actions[static_cast<std::size_t>(k)];
-    frontier = step_frontier(mdp, frontier, discount,
-                             [&](int x) { return mdp.available(x, a) ? std::vector<int>{a} : std::vector<int>{}; });
-    discount *= mdp.gamma;
-  }
-  return frontier;
-}
+Frontier<S> rollout_frontier(const Mdp<S>& mdp, int start, const std::vector<int>& actions, int h);
 
 template <class S>
-SegmentPath<S> segment_path(const Mdp<S>& mdp, const Segment<S>& seg, int h, const S& gh, const std::vector<S>& V) {
-  SegmentPath<S> p;
-  S discount(1);
-  for (int k = 0; k < h; ++k) {
-    p.states.push_back(seg.states[static_cast<std::size_t>(k)]);
-    p.actions.push_back(seg.actions[static_cast<std::size_t>(k)]);
-    p.value += discount * mdp.reward(seg.states[static_cast<std::size_t>(k)], seg.actions[static_cast<std::size_t>(k)]);
-    discount *= mdp.gamma;
-  }
-  p.states.push_back(seg.states[static_cast<std::size_t>(h)]);
-  p.value += gh * V[static_cast<std::size_t>(seg.states[static_cast<std::size_t>(h)])];
-  return p;
-}
+SegmentPath<S> segment_path(const Mdp<S>& mdp, const Segment<S>& seg, int h, const S& gh, const std::vector<S>& V);
 
 // Local variability of one component at one start state: per supported first
 // action a_t, the extremes over the component's supported segments.
 template <class S>
 std::map<int, Extremes<S>> local_extremes(const Mdp<S>& mdp, const Component<S>& c, int start, int h,
-                                          const std::vector<S>& V) {
-  std::map<int, Extremes<S>> out;
-  const S gh = power(mdp.gamma, h);
-  if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
-    const auto first = supported_actions(policy_at(mdp, c, *b, 0, start, start));
-    for (int a0 : first) {
-      auto frontier = start_frontier<S>(start);
-      S discount(1);
-      for (int k = 0; k < h; ++k) {
-        frontier = step_frontier(mdp, frontier, discount, [&](int x) {
-          if (k == 0) return std::vector<int>{a0};
-          return supported_actions(policy_at(mdp, c, *b, k, x, start));
-        });
-        discount *= mdp.gamma;
-      }
-      if (auto e = close_frontier(frontier, gh, V)) out.emplace(a0, *e);
-    }
-  } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
-    std::map<int, std::optional<Extremes<S>>> by_first;
-    for (const auto& chunk : o->chunks_at[static_cast<std::size_t>(start)]) {
-      if (chunk.probability == S(0)) continue;
-      merge_extremes(by_first[chunk.actions[0]], close_frontier(rollout_frontier(mdp, start, chunk.actions, h), gh, V));
-    }
-    for (const auto& [a, e] : by_first)
-      if (e) out.emplace(a, *e);
-  } else {
-    const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
-    for (int i : segments_from(e, start)) {
-      const auto& seg = e.segments[static_cast<std::size_t>(i)];
-      if (seg.weight == S(0)) continue;
-      auto p = segment_path(mdp, seg, h, gh, V);
-      std::optional<Extremes<S>> one = Extremes<S>{p, p};
-      auto it = out.find(seg.actions[0]);
-      if (it == out.end())
-        out.emplace(seg.actions[0], *one);
-      else {
-        std::optional<Extremes<S>> cur = it->second;
-        merge_extremes(cur, one);
-        it->second = *cur;
-      }
-    }
-  }
-  return out;
-}
+                                          const std::vector<S>& V);
 
 // What one component knows at a node of the chunk prefix tree.
 template <class S>
@@ -354,48 +244,43 @@ struct GlobalWalker {
   }
 };
 
+// Compiled once per scalar in properties/variability.cpp.
+#define OLC_VARIABILITY_DETAIL_INSTANTIATIONS(PREFIX, S)                                                            \
+  PREFIX template void offer<S>(Frontier<S> & into, int state, const SegmentPath<S>& hi, const SegmentPath<S>& lo); \
+  PREFIX template SegmentPath<S> extended<S>(const SegmentPath<S>& p, int action, int next, const S& reward);       \
+  PREFIX template Frontier<S> start_frontier<S>(int start);                                                         \
+  PREFIX template std::optional<Extremes<S>> close_frontier<S>(const Frontier<S>& frontier, const S& gh,            \
+                                                               const std::vector<S>& V);                            \
+  PREFIX template void merge_extremes<S>(std::optional<Extremes<S>> & into, const std::optional<Extremes<S>>& e);   \
+  PREFIX template std::vector<int> supported_actions<S>(const ActionDistribution<S>& row);                          \
+  PREFIX template Frontier<S> rollout_frontier<S>(const Mdp<S>& mdp, int start, const std::vector<int>& actions,    \
+                                                  int h);                                                           \
+  PREFIX template SegmentPath<S> segment_path<S>(const Mdp<S>& mdp, const Segment<S>& seg, int h, const S& gh,      \
+                                                 const std::vector<S>& V);                                          \
+  PREFIX template std::map<int, Extremes<S>> local_extremes<S>(const Mdp<S>& mdp, const Component<S>& c, int start, \
+                                                               int h, const std::vector<S>& V);
+OLC_FOR_EACH_SCALAR(OLC_VARIABILITY_DETAIL_INSTANTIATIONS, extern)
+
 }  // namespace detail
 
 // theta^L (condition 1 of thm:optvar) for every component of `data`.
 // V: V* per state (optimal_values(mdp).V).
 template <class S>
 LocalVariability<S> local_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
-                                      const std::vector<S>& V) {
-  LocalVariability<S> out;
-  for (std::size_t i = 0; i < data.components.size(); ++i) {
-    const auto& c = data.components[i];
-    S theta(0);
-    VariabilityWitness<S> witness;
-    for (const auto& [s, p] : c.start) {
-      if (c.weight * p == S(0)) continue;
-      for (const auto& [a, e] : detail::local_extremes(mdp, c, s, h, V)) {
-        const S spread = e.max.value - e.min.value;
-        if (witness.start < 0 || spread > theta) {
-          theta = spread;
-          witness = {static_cast<int>(i), s, {a}, spread, e.max, e.min};
-        }
-      }
-    }
-    out.per_component.push_back(theta);
-    out.per_component_witness.push_back(witness);
-    if (witness.start >= 0 && (out.witness.start < 0 || theta > out.theta)) out.theta = theta, out.witness = witness;
-  }
-  return out;
-}
+                                      const std::vector<S>& V);
 
 // theta^G (condition 2 of thm:optvar): the mixture conditioned on (s_t, a_{t:t+h}).
 // Enumerates the supported chunks; throws ChunkLimitError past max_chunks.
 template <class S>
 GlobalVariability<S> global_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
-                                        const std::vector<S>& V, std::uint64_t max_chunks = 1000000) {
-  check_chunk_limit(mdp, data, h, max_chunks);
-  GlobalVariability<S> out;
-  for (int s : support_states(data)) {
-    detail::GlobalWalker<S> walker{mdp, data, V, s, h, power(mdp.gamma, h), out};
-    std::vector<int> chunk;
-    walker.walk(walker.root(), chunk, S(1));
-  }
-  return out;
-}
+                                        const std::vector<S>& V, std::uint64_t max_chunks = 1000000);
+
+// Compiled once per scalar in properties/variability.cpp.
+#define OLC_VARIABILITY_INSTANTIATIONS(PREFIX, S)                                                                     \
+  PREFIX template LocalVariability<S> local_variability<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, \
+                                                           const std::vector<S>& V);                                  \
+  PREFIX template GlobalVariability<S> global_variability<S>(                                                         \
+      const Mdp<S>& mdp, const DataDistribution<S>& data, int h, const std::vector<S>& V, std::uint64_t max_chunks);
+OLC_FOR_EACH_SCALAR(OLC_VARIABILITY_INSTANTIATIONS, extern)
 
 }  // namespace olc

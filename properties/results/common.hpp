@@ -14,97 +14,49 @@
 namespace olc::results {
 
 template <class S>
-std::string state_name(const Analysis<S>& a, int s) {
-  return a.instance->mdp.state_names[static_cast<std::size_t>(s)];
-}
+std::string state_name(const Analysis<S>& a, int s);
 
 // A constant in the paper's reward scale [0, 1] (value-type constants are
 // computed in the user's units).
 template <class S>
-S in_units(const Analysis<S>& a, const S& x) {
-  return a.scale.range == S(0) ? S(0) : x / a.scale.range;
-}
+S in_units(const Analysis<S>& a, const S& x);
 
 // assumption:data for D (or D*): the data's next states follow T given the
 // history (properties/data_dynamics.hpp). The standing assumption of the
 // paper's theory section, so a hypothesis of every result.
 template <class S>
-Hypothesis<S> obeys_dynamics(const Analysis<S>& a, bool star) {
-  const auto& d = star ? a.dynamics_star : a.dynamics;
-  std::string who = star ? "D*" : "D";
-  auto h = hypothesis<S>(who + " obeys the dynamics (assumption:data: s_{t+k+1} ~ T given the history)", Truth::yes);
-  if (!d.empirical || d.step < 0) return h;  // rolled out in T by construction, or every history matches T
-  h.holds = is_zero(d.tv, a.errors.probability);
-  const auto& mdp = a.instance->mdp;
-  std::string history;
-  for (std::size_t i = 0; i < d.history_states.size(); ++i)
-    history += (i ? ", " : "") + mdp.state_names[static_cast<std::size_t>(d.history_states[i])] + ", " +
-               mdp.action_names[static_cast<std::size_t>(d.history_actions[i])];
-  h.constant = d.tv;
-  h.error = a.errors.probability;
-  h.witness =
-      "after the history (" + history + ") " + who + "'s next state is " + to_text(d.tv) + " in total variation from T";
-  return h;
-}
+Hypothesis<S> obeys_dynamics(const Analysis<S>& a, bool star);
 
 template <class S>
-Hypothesis<S> star_optimal(const Analysis<S>& a) {
-  const auto& check = a.data_star_optimal;
-  return hypothesis<S>("D* (" + a.data_star.source + ") is collected by an optimal policy", check.optimal,
-                       check.witness);
-}
+Hypothesis<S> star_optimal(const Analysis<S>& a);
 
 template <class S>
-Hypothesis<S> flagged_star_optimal(const Analysis<S>& a) {
-  if (a.flagged.components.empty())
-    return hypothesis<S>("D has a component flagged optimal (D*)", Truth::no, "no component is flagged optimal");
-  return hypothesis<S>("D* (the components flagged optimal) is collected by an optimal policy",
-                       a.flagged_optimal.optimal, a.flagged_optimal.witness);
-}
+Hypothesis<S> flagged_star_optimal(const Analysis<S>& a);
 
 // A hypothesis whose quantity was not evaluated is undecided, never a
 // default read as holding (the rows needing it are not evaluated anyway).
 template <class S>
-void unless_evaluated(Hypothesis<S>& h, const Analysis<S>& a, const char* quantity) {
-  if (auto missing = a.missing({quantity})) h.holds = Truth::undecided, h.witness = "not evaluated: " + *missing;
-}
+void unless_evaluated(Hypothesis<S>& h, const Analysis<S>& a, const char* quantity);
 
 template <class S>
-Hypothesis<S> olc_constant(const std::string& who, bool strong, const OlcResult<S>& olc, const Analysis<S>& a) {
-  auto h = constant_hypothesis<S>(who + (strong ? " strongly" : " weakly") + " eps_h-OLC (def:olc)",
-                                  strong ? olc.strong_eps : olc.weak_eps, a.errors.probability);
-  unless_evaluated(h, a, &olc == &a.olc ? "olc" : "olc_star");
-  return h;
-}
+Hypothesis<S> olc_constant(const std::string& who, bool strong, const OlcResult<S>& olc, const Analysis<S>& a);
 
 template <class S>
-Hypothesis<S> chunk_support(const Analysis<S>& a) {
-  auto h = hypothesis<S>("supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h}))",
-                         a.chunk_support_gap ? Truth::no : Truth::yes, a.chunk_support_gap.value_or(""));
-  unless_evaluated(h, a, "chunk_support");
-  return h;
-}
+Hypothesis<S> chunk_support(const Analysis<S>& a);
 
 // A property that holds for a superset of pi+_ac's ties holds for the exact
 // ties; one that fails only through near-ties of the floating modes is
 // undecided (ChunkedFixedPoint::ties_certain).
 template <class S>
-Truth through_ties(const Analysis<S>& a, bool fails) {
-  if (!fails) return Truth::yes;
-  return a.fixed_point.ties_certain ? Truth::no : Truth::undecided;
-}
+Truth through_ties(const Analysis<S>& a, bool fails);
 
 // The error of a value computed by a solver with certified error `solver`.
 template <class S>
-S value_error(const Analysis<S>& a, const S& solver) {
-  return a.errors.value(solver);
-}
+S value_error(const Analysis<S>& a, const S& solver);
 
 // An interval's end has no constraint beyond its constants' own.
 template <class S>
-S unbounded() {
-  return S(1e300);
-}
+S unbounded();
 
 // bound = range * f(constants), with its error propagated from the constants'
 // errors (properties/verdict.hpp, propagated_error); `low`/`high` keep the
@@ -128,19 +80,30 @@ auto gap_to_optimal(const Analysis<S>& a, const ExecutedValue<S>& e) {
 }
 
 template <class S>
-S gap_error(const Analysis<S>& a, const ExecutedValue<S>& e) {
-  return value_error(a, a.optimal.error_bound) + value_error(a, e.error_bound);
-}
+S gap_error(const Analysis<S>& a, const ExecutedValue<S>& e);
 
 // A row whose result needs a quantity that does not exist on this instance:
 // not evaluated, with the reason. Returns true when that is the case.
 template <class S>
-bool needs_missing(ResultRow<S>& row, const Analysis<S>& a, std::initializer_list<const char*> quantities) {
-  auto missing = a.missing(quantities);
-  if (!missing) return false;
-  row.not_evaluated = "needs " + *missing;
-  finish_row(row);
-  return true;
-}
+bool needs_missing(ResultRow<S>& row, const Analysis<S>& a, std::initializer_list<const char*> quantities);
+
+// Compiled once per scalar in properties/results/common.cpp.
+#define OLC_COMMON_INSTANTIATIONS(PREFIX, S)                                                                  \
+  PREFIX template std::string state_name<S>(const Analysis<S>& a, int s);                                     \
+  PREFIX template S in_units<S>(const Analysis<S>& a, const S& x);                                            \
+  PREFIX template Hypothesis<S> obeys_dynamics<S>(const Analysis<S>& a, bool star);                           \
+  PREFIX template Hypothesis<S> star_optimal<S>(const Analysis<S>& a);                                        \
+  PREFIX template Hypothesis<S> flagged_star_optimal<S>(const Analysis<S>& a);                                \
+  PREFIX template void unless_evaluated<S>(Hypothesis<S> & h, const Analysis<S>& a, const char* quantity);    \
+  PREFIX template Hypothesis<S> olc_constant<S>(const std::string& who, bool strong, const OlcResult<S>& olc, \
+                                                const Analysis<S>& a);                                        \
+  PREFIX template Hypothesis<S> chunk_support<S>(const Analysis<S>& a);                                       \
+  PREFIX template Truth through_ties<S>(const Analysis<S>& a, bool fails);                                    \
+  PREFIX template S value_error<S>(const Analysis<S>& a, const S& solver);                                    \
+  PREFIX template S unbounded<S>();                                                                           \
+  PREFIX template S gap_error<S>(const Analysis<S>& a, const ExecutedValue<S>& e);                            \
+  PREFIX template bool needs_missing<S>(ResultRow<S> & row, const Analysis<S>& a,                             \
+                                        std::initializer_list<const char*> quantities);
+OLC_FOR_EACH_SCALAR(OLC_COMMON_INSTANTIATIONS, extern)
 
 }  // namespace olc::results

@@ -17,43 +17,15 @@ struct CorollaryVbHypotheses {
 };
 
 template <class S>
-CorollaryVbHypotheses<S> corollary_vb_hypotheses(const Analysis<S>& a) {
-  return {obeys_dynamics(a, true), star_optimal(a), olc_constant("D*", false, a.olc_star, a)};
-}
+CorollaryVbHypotheses<S> corollary_vb_hypotheses(const Analysis<S>& a);
 
 template <class S>
-ResultRow<S> corollary_vb(const Analysis<S>& a) {
-  const S gamma = a.instance->mdp.gamma;
-  const int h = a.instance->h;
-  ResultRow<S> row;
-  row.label = "corollary:vb";
-  row.statement =
-      "V* - V*_ac <= V* - V~_ac <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D* optimal and weakly eps-OLC";
-  if (needs_missing(row, a, {"olc_star", "V~_ac"})) return row;
-  const auto hypotheses = corollary_vb_hypotheses(a);
-  row.hypotheses = hypotheses.list();
-  const Truth hold = all_hold(row.hypotheses);
-  const auto star_support = support_states(a.data_star.data);
-  Check<S> bound;
-  bound.claim = "V* - V~_ac <= bound on supp(P_D*(s_t))";
-  set_bound(bound, a, [&](const std::vector<S>& x) { return bounds::corollary_vb(gamma, h, x[0]); },
-            {*hypotheses.star_weak_olc.constant}, {hypotheses.star_weak_olc.error}, {S(0)}, {S(1)});
-  bound.actual_error = gap_error(a, a.v_tilde_ac);
-  if (!evaluate_check(bound, star_support, hold, gap_to_optimal(a, a.v_tilde_ac)))
-    row.not_evaluated = "no state in scope";
-  row.checks.push_back(bound);
-  if (a.have_chunks && a.has("V*_ac")) {
-    Check<S> first;
-    first.claim = "V* - V*_ac <= V* - V~_ac, i.e. V~_ac - V*_ac <= 0 (the first inequality)";
-    first.actual_error = value_error(a, a.v_tilde_ac.error_bound) + value_error(a, a.v_star_ac.error_bound);
-    evaluate_check(first, star_support, hold, [&](int s) {
-      const auto i = static_cast<std::size_t>(s);
-      return ValueRange<S>{a.v_tilde_ac.lo[i] - a.v_star_ac.V[i], a.v_tilde_ac.hi[i] - a.v_star_ac.V[i]};
-    });
-    row.checks.push_back(first);
-  }
-  finish_row(row);
-  return row;
-}
+ResultRow<S> corollary_vb(const Analysis<S>& a);
+
+// Compiled once per scalar in properties/results/corollary_vb.cpp.
+#define OLC_COROLLARY_VB_INSTANTIATIONS(PREFIX, S)                                           \
+  PREFIX template CorollaryVbHypotheses<S> corollary_vb_hypotheses<S>(const Analysis<S>& a); \
+  PREFIX template ResultRow<S> corollary_vb<S>(const Analysis<S>& a);
+OLC_FOR_EACH_SCALAR(OLC_COROLLARY_VB_INSTANTIATIONS, extern)
 
 }  // namespace olc::results

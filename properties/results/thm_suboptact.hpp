@@ -22,17 +22,7 @@ struct ThmSuboptactHypotheses {
 };
 
 template <class S>
-ThmSuboptactHypotheses<S> thm_suboptact_hypotheses(const Analysis<S>& a) {
-  ThmSuboptactHypotheses<S> h{obeys_dynamics(a, false),
-                              obeys_dynamics(a, true),
-                              star_optimal(a),
-                              olc_constant("D", true, a.olc, a),
-                              olc_constant("D*", true, a.olc_star, a),
-                              chunk_support(a)};
-  h.eps = std::max(a.olc.strong_eps, a.olc_star.strong_eps);
-  h.eps_error = a.errors.probability;
-  return h;
-}
+ThmSuboptactHypotheses<S> thm_suboptact_hypotheses(const Analysis<S>& a);
 
 // thm:suboptact's bound at the computed eps_h, in reward units, with its error.
 template <class S, class F>
@@ -42,25 +32,12 @@ void set_eps_bound(Check<S>& check, const Analysis<S>& a, const ThmSuboptactHypo
 }
 
 template <class S>
-ResultRow<S> thm_suboptact(const Analysis<S>& a) {
-  const S gamma = a.instance->mdp.gamma;
-  const int h = a.instance->h;
-  ResultRow<S> row;
-  row.label = "thm:suboptact";
-  row.statement = "V* - V+_ac <= eps gamma/(1-gamma) [2/(1-(1-2eps)gamma^h) + 1/(1-(1-eps)gamma^h)]";
-  if (needs_missing(row, a, {"olc", "olc_star", "Vhat+_ac", "V+_ac", "chunk_support"})) return row;
-  const auto hypotheses = thm_suboptact_hypotheses(a);
-  row.hypotheses = hypotheses.list();
-  Check<S> check;
-  check.claim = "V* - V+_ac <= bound on supp(P_D*(s_t))";
-  set_eps_bound(check, a, hypotheses, [&](const S& eps) { return bounds::suboptact(gamma, h, eps); });
-  check.actual_error = gap_error(a, a.v_plus_ac);
-  if (!evaluate_check(check, support_states(a.data_star.data), all_hold(row.hypotheses),
-                      gap_to_optimal(a, a.v_plus_ac)))
-    row.not_evaluated = "no state in scope";
-  row.checks.push_back(check);
-  finish_row(row);
-  return row;
-}
+ResultRow<S> thm_suboptact(const Analysis<S>& a);
+
+// Compiled once per scalar in properties/results/thm_suboptact.cpp.
+#define OLC_THM_SUBOPTACT_INSTANTIATIONS(PREFIX, S)                                            \
+  PREFIX template ThmSuboptactHypotheses<S> thm_suboptact_hypotheses<S>(const Analysis<S>& a); \
+  PREFIX template ResultRow<S> thm_suboptact<S>(const Analysis<S>& a);
+OLC_FOR_EACH_SCALAR(OLC_THM_SUBOPTACT_INSTANTIATIONS, extern)
 
 }  // namespace olc::results

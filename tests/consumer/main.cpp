@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     const auto instance = olc::read_instance_file(argv[1]);
     const auto& mdp = instance.mdp;
     const auto optimal = olc::optimal_values(mdp);
-    std::cout << mdp.num_states() << " states (olc " << OLC_VERSION_STRING << ")\n";
+    std::cout << mdp.num_states() << " states (olc " << olc::version_string() << ")\n";
     bool ok = optimal.V.size() == static_cast<std::size_t>(mdp.num_states());
     for (int s = 0; ok && s < mdp.num_states(); ++s) {
       std::optional<olc::Rational> best;

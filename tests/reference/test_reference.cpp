@@ -9,6 +9,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "properties/olc.hpp"
 #include "solvers/chunk_values.hpp"
 #include "tests/reference/brute_force.hpp"
 #include "tests/reference/recorded.hpp"

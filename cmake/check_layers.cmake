@@ -1,0 +1,25 @@
+# The layers of docs/architecture.md as a build rule: a file of a layer may
+# include the project's headers of its own layer and of the layers below it,
+# never above. Run at every build (cmake -P, before the kernel libraries).
+#   mdp/ <- solvers/ <- properties/ <- reports/, cli/;  constructions/ <- mdp/
+cmake_policy(SET CMP0057 NEW)
+set(allowed_mdp mdp olc)
+set(allowed_solvers mdp solvers olc)
+set(allowed_properties mdp solvers properties olc)
+set(allowed_constructions mdp constructions olc)
+set(violations "")
+foreach(layer mdp solvers properties constructions)
+  file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/${layer}/*.hpp ${SOURCE_DIR}/${layer}/*.cpp)
+  foreach(file ${files})
+    file(STRINGS ${SOURCE_DIR}/${file} includes REGEX "^#include \"[a-z_]+/")
+    foreach(line ${includes})
+      string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" folder "${line}")
+      if(NOT folder IN_LIST allowed_${layer})
+        string(APPEND violations "\n  ${file}: ${line} (${layer}/ may include only ${allowed_${layer}})")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(violations)
+  message(FATAL_ERROR "an include runs up the layers (docs/architecture.md):${violations}")
+endif()

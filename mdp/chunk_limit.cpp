@@ -1,0 +1,34 @@
+// The bodies of mdp/chunk_limit.hpp's entry points, compiled once per scalar (explicit
+// instantiations at the end; the header declares them extern).
+#include "mdp/chunk_limit.hpp"
+
+#include <limits>
+#include <string>
+
+#include "mdp/distributions.hpp"
+
+namespace olc {
+
+template <class S>
+std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, std::uint64_t max_chunks) {
+  std::uint64_t total = 0, largest = 0;
+  int largest_state = -1;
+  const std::uint64_t saturated = std::numeric_limits<std::uint64_t>::max();
+  for (int s : support_states(data)) {
+    std::uint64_t n = count_supported_chunks(mdp, data, s, h);
+    total = n > saturated - total ? saturated : total + n;
+    if (n > largest) largest = n, largest_state = s;
+  }
+  if (total > max_chunks) {
+    auto count = [&](std::uint64_t n) { return n == saturated ? std::string("more than 1.8e19") : std::to_string(n); };
+    throw ChunkLimitError("the data supports " + count(total) + " (s_t, chunk) pairs (the most, " + count(largest) +
+                          ", at state '" + mdp.state_names[static_cast<std::size_t>(largest_state)] +
+                          "'), more than the limit of " + std::to_string(max_chunks) + "; raise it with --max-chunks " +
+                          count(total));
+  }
+  return total;
+}
+
+OLC_FOR_EACH_SCALAR(OLC_CHUNK_LIMIT_INSTANTIATIONS, )
+
+}  // namespace olc

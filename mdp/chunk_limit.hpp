@@ -1,0 +1,21 @@
+// The limit on the number of supported (s_t, chunk) pairs, checked before any
+// stage enumerates chunks (docs/input-format.md).
+#pragma once
+
+#include <cstdint>
+
+#include "mdp/chunk_tree.hpp"
+
+namespace olc {
+
+// Total supported (s_t, chunk) pairs; throws ChunkLimitError past the limit.
+template <class S>
+std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, std::uint64_t max_chunks);
+
+// Compiled once per scalar in mdp/chunk_limit.cpp.
+#define OLC_CHUNK_LIMIT_INSTANTIATIONS(PREFIX, S)                                                               \
+  PREFIX template std::uint64_t check_chunk_limit<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, \
+                                                     std::uint64_t max_chunks);
+OLC_FOR_EACH_SCALAR(OLC_CHUNK_LIMIT_INSTANTIATIONS, extern)
+
+}  // namespace olc

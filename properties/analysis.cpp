@@ -1,0 +1,77 @@
+// The bodies of properties/analysis.hpp's entry points, compiled once per scalar (explicit
+// instantiations at the end; the header declares them extern).
+#include "properties/analysis.hpp"
+
+namespace olc {
+
+template <class S>
+std::vector<ResultRow<S>> theorem_panel(const Analysis<S>& a) {
+  std::vector<ResultRow<S>> rows{results::thm_bcvbias(a), results::corollary_vb(a), results::thm_ddyn_con(a)};
+  if (a.have_chunks)
+    for (auto row :
+         {results::thm_suboptact(a), results::thm_suboptdqc(a), results::thm_compare(a), results::thm_optvar(a),
+          results::thm_ssf_bound(a), results::thm_lottery(a), results::prop_comparetight(a)})
+      rows.push_back(std::move(row));
+  return rows;
+}
+
+template <class S>
+Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions& options) {
+  auto a = compute_facts(instance, options);
+  a.theorems = theorem_panel(a);
+  return a;
+}
+
+template <class S>
+const ResultRow<S>* find_row(const Analysis<S>& a, const std::string& label) {
+  for (const auto& row : a.theorems)
+    if (row.label == label) return &row;
+  return nullptr;
+}
+
+template <class S>
+bool needs_exact_recheck(const ResultRow<S>& row) {
+  if (row.verdict == Verdict::undecided) return true;
+  for (const auto& h : row.hypotheses)
+    if (h.holds == Truth::undecided) return true;
+  return false;
+}
+
+template <class S>
+int recheck_exactly(Analysis<S>& a, const Instance<Rational>& exact, const AnalysisOptions& options,
+                    const ExactRecheckLimits& limits) {
+  if constexpr (is_exact<S>()) {
+    return 0;
+  } else {
+    bool needed = false;
+    for (const auto& row : a.theorems) needed = needed || needs_exact_recheck(row);
+    if (!needed || exact.mdp.num_states() > limits.max_states || a.supported_chunks > limits.max_chunks) return 0;
+    const auto e = analyse_instance(exact, options);
+    int changed = 0;
+    for (auto& row : a.theorems) {
+      if (!needs_exact_recheck(row)) continue;
+      const auto* exact_row = find_row(e, row.label);
+      if (!exact_row || exact_row->hypotheses.size() != row.hypotheses.size()) continue;
+      for (std::size_t i = 0; i < row.hypotheses.size(); ++i) row.hypotheses[i].holds = exact_row->hypotheses[i].holds;
+      row.hypotheses_hold = exact_row->hypotheses_hold;
+      for (std::size_t i = 0; i < row.checks.size() && i < exact_row->checks.size(); ++i)
+        row.checks[i].verdict = exact_row->checks[i].verdict;
+      row.recheck =
+          std::string("undecided within rounding; re-checked in exact arithmetic: ") + verdict_text(exact_row->verdict);
+      row.verdict = exact_row->verdict;
+      ++changed;
+    }
+    return changed;
+  }
+}
+
+template <class S>
+bool any_violated(const std::vector<ResultRow<S>>& rows) {
+  for (const auto& row : rows)
+    if (row.verdict == Verdict::violated) return true;
+  return false;
+}
+
+OLC_FOR_EACH_SCALAR(OLC_ANALYSIS_INSTANTIATIONS, )
+
+}  // namespace olc
