@@ -23,7 +23,8 @@ struct Options {
   std::string file;
   std::string scalar = "exact";
   int digits = 50;
-  std::uint64_t max_chunks = 1000000;
+  std::uint64_t max_chunks = Limits{}.max_chunks;
+  unsigned threads = 0;
   bool json_output = false;
   bool chunks = true;
   bool exact_recheck = true;
@@ -213,7 +214,7 @@ template <class S>
 int report(const Instance<S>& instance, const Options& options, const Instance<Rational>* exact) {
   AnalysisOptions analysis_options;
   analysis_options.chunks = options.chunks;
-  analysis_options.max_chunks = options.max_chunks;
+  analysis_options.limits.max_chunks = options.max_chunks;
   // Everything is computed before anything is printed: a bad input found
   // late still prints nothing but the error.
   auto a = analyse_instance(instance, analysis_options);
@@ -488,6 +489,10 @@ int main(int argc, char** argv) {
                  "past it olc_check stops and says how many it would need")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62))
       ->capture_default_str();
+  app.add_option("--threads", options.threads,
+                 "worker threads for the per-start-state stages (0: one per core; mpfr always runs on one)")
+      ->check(CLI::Range(0u, 1024u))
+      ->capture_default_str();
   app.add_flag(
       "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
       "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
@@ -519,6 +524,7 @@ int main(int argc, char** argv) {
         "most policy-table and segment entries (episodes after their windows)");
   try {
     app.parse(argc, argv);
+    set_worker_threads(options.threads);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : exit_bad_input;

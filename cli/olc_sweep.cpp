@@ -123,6 +123,7 @@ struct Options {
   bool all = false;
   std::string out_dir = "reports/sweeps";
   bool list = false;
+  unsigned threads = 0;
   bool quiet = false;
 };
 
@@ -415,8 +416,11 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out_dir, "--all: the output directory (default: reports/sweeps)");
   app.add_flag("--list", o.list, "list the results with a sweep, their parameters and defaults");
   app.add_flag("-q,--quiet", o.quiet, "no progress on standard error (shown only when it is a terminal)");
+  app.add_option("--threads", o.threads, "worker threads for the per-start-state stages (0: one per core)")
+      ->check(CLI::Range(0u, 1024u));
   try {
     app.parse(argc, argv);
+    set_worker_threads(o.threads);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "olc_sweep: " << shortened(e.what(), 2000) << " (see --help)\n";

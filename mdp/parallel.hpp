@@ -3,24 +3,13 @@
 // exception (an InputError, say) is rethrown in the caller.
 #pragma once
 
-#include <cstdlib>
 #include <future>
-#include <thread>
 #include <vector>
 
+#include "mdp/limits.hpp"
 #include "mdp/scalar.hpp"
 
 namespace olc {
-
-// OLC_THREADS, else the machine's cores.
-inline unsigned worker_threads() {
-  if (const char* env = std::getenv("OLC_THREADS")) {
-    int n = std::atoi(env);
-    if (n >= 1) return static_cast<unsigned>(n);
-  }
-  unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : n;
-}
 
 // fn(i) for i in [0, n). MPFR runs sequentially: its default precision is
 // per-thread state.

@@ -38,14 +38,15 @@ bool needs_exact_recheck(const ResultRow<S>& row) {
 }
 
 template <class S>
-int recheck_exactly(Analysis<S>& a, const Instance<Rational>& exact, const AnalysisOptions& options,
-                    const ExactRecheckLimits& limits) {
+int recheck_exactly(Analysis<S>& a, const Instance<Rational>& exact, const AnalysisOptions& options) {
   if constexpr (is_exact<S>()) {
     return 0;
   } else {
     bool needed = false;
     for (const auto& row : a.theorems) needed = needed || needs_exact_recheck(row);
-    if (!needed || exact.mdp.num_states() > limits.max_states || a.supported_chunks > limits.max_chunks) return 0;
+    if (!needed || exact.mdp.num_states() > options.limits.exact_recheck_max_states ||
+        a.supported_chunks > options.limits.exact_recheck_max_chunks)
+      return 0;
     const auto e = analyse_instance(exact, options);
     int changed = 0;
     for (auto& row : a.theorems) {

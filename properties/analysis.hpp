@@ -36,19 +36,12 @@ const ResultRow<S>* find_row(const Analysis<S>& a, const std::string& label);
 template <class S>
 bool needs_exact_recheck(const ResultRow<S>& row);
 
-// The exact instance is small enough to re-check: few states and chunks.
-struct ExactRecheckLimits {
-  int max_states = 200;
-  std::uint64_t max_chunks = 20000;
-};
-
 // Replaces the verdict and hypothesis answers of every row that needs it by
 // those of the exact analysis of `exact` (the same instance read exactly),
 // saying so in the row. Returns how many rows were re-decided; 0 when none
 // needed it or the instance is too large (the rows then stay undecided).
 template <class S>
-int recheck_exactly(Analysis<S>& a, const Instance<Rational>& exact, const AnalysisOptions& options,
-                    const ExactRecheckLimits& limits = {});
+int recheck_exactly(Analysis<S>& a, const Instance<Rational>& exact, const AnalysisOptions& options);
 
 // Exit status 3 of the tools: some row is a certain counterexample.
 template <class S>
@@ -61,7 +54,7 @@ bool any_violated(const std::vector<ResultRow<S>>& rows);
   PREFIX template const ResultRow<S>* find_row<S>(const Analysis<S>& a, const std::string& label);              \
   PREFIX template bool needs_exact_recheck<S>(const ResultRow<S>& row);                                         \
   PREFIX template int recheck_exactly<S>(Analysis<S> & a, const Instance<Rational>& exact,                      \
-                                         const AnalysisOptions& options, const ExactRecheckLimits& limits);     \
+                                         const AnalysisOptions& options);                                       \
   PREFIX template bool any_violated<S>(const std::vector<ResultRow<S>>& rows);
 OLC_FOR_EACH_SCALAR(OLC_ANALYSIS_INSTANTIATIONS, extern)
 

@@ -64,12 +64,11 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   a.scale = reward_scale(mdp);
   check_support_closed(mdp, instance.data, h);
   a.support = support_states(instance.data);
-  if (options.chunks) a.supported_chunks = check_chunk_limit(mdp, instance.data, h, options.max_chunks);
+  if (options.chunks) a.supported_chunks = check_chunk_limit(mdp, instance.data, h, options.limits.max_chunks);
   a.errors = error_model(instance, a.supported_chunks);
-  // The chunk searches' node budget, saturating: 50 prefixes per supported chunk.
-  const std::uint64_t max_nodes = options.max_chunks > UINT64_MAX / 50 ? UINT64_MAX : options.max_chunks * 50;
+  const std::uint64_t max_nodes = options.limits.max_prefix_nodes();
   attempt(a, "olc", [&] {
-    a.olc = open_loop_consistency(mdp, instance.data, h, {options.chunks, options.max_chunks});
+    a.olc = open_loop_consistency(mdp, instance.data, h, {options.chunks, options.limits.max_chunks});
   });
   a.optimal = optimal_values(mdp);
   attempt(a, "Vhat_ac", [&] { a.vhat_ac = behaviour_chunk_value(mdp, instance.data, h, &a.vhat_ac_error); });
@@ -84,7 +83,7 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   if (a.data_star_optimal.optimal == Truth::no) a.data_star_not_optimal = a.data_star_optimal.witness;
   a.state_support_gap = state_support_gap(mdp, instance.data, a.data_star.data);
   attempt(a, "olc_star", [&] {
-    a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.max_chunks});
+    a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.limits.max_chunks});
   });
   attempt(a, "V~_ac", [&] { a.v_tilde_ac = cloned_chunk_policy_value(mdp, a.data_star.data, h, max_nodes, "V~_ac"); });
   a.flagged = flagged_optimal_components(instance.data);
@@ -100,8 +99,8 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
     a.have_chunks = true;
     attempt(a, "chunk_support",
             [&] { a.chunk_support_gap = chunk_support_gap(mdp, instance.data, a.data_star.data, h); });
-    const bool fixed_point =
-        attempt(a, "Vhat+_ac", [&] { a.fixed_point = chunked_fixed_point(mdp, instance.data, h, options.max_chunks); });
+    const bool fixed_point = attempt(
+        a, "Vhat+_ac", [&] { a.fixed_point = chunked_fixed_point(mdp, instance.data, h, options.limits.max_chunks); });
     if (fixed_point) {
       attempt(a, "V+_ac", [&] {
         a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best, h, max_nodes);
@@ -109,7 +108,7 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
         for (const auto& [s, ties] : a.fixed_point.best) {
           if (ties.size() < 2 || a.v_plus_ac.exact_at(s)) continue;  // one value whatever the tie-break
           for (const auto& chunk : ties) {
-            if (++tie_breaks > options.max_tie_breaks) break;
+            if (++tie_breaks > options.limits.max_tie_breaks) break;
             auto choices = a.fixed_point.best;
             choices[s] = {chunk};
             auto value = chunk_policy_value(mdp, choices, h, max_nodes);
@@ -124,12 +123,13 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
     }
     attempt(a, "V*_ac", [&] { a.v_star_ac = optimal_chunk_value(mdp, h, max_nodes); });
     a.local_variability = local_variability(mdp, instance.data, h, a.optimal.V);
-    attempt(a, "theta_G",
-            [&] { a.global_variability = global_variability(mdp, instance.data, h, a.optimal.V, options.max_chunks); });
+    attempt(a, "theta_G", [&] {
+      a.global_variability = global_variability(mdp, instance.data, h, a.optimal.V, options.limits.max_chunks);
+    });
     attempt(a, "open_loop_mix", [&] {
       a.open_loop_mix = open_loop_mix(mdp, instance.data, h);
       if (a.open_loop_mix.decomposable)
-        a.olc_open_loop = open_loop_consistency(mdp, a.open_loop_mix.open_loop, h, {true, options.max_chunks});
+        a.olc_open_loop = open_loop_consistency(mdp, a.open_loop_mix.open_loop, h, {true, options.limits.max_chunks});
     });
   }
   a.shortcuts = stochastic_shortcuts(mdp, h, a.optimal.V, true);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mdp/limits.hpp"
 #include "mdp/validate.hpp"
 #include "properties/bounds.hpp"
 #include "properties/data_dynamics.hpp"
@@ -60,8 +61,7 @@ ErrorModel<S> error_model(const Instance<S>& instance, std::uint64_t supported_c
 
 struct AnalysisOptions {
   bool chunks = true;  // everything that enumerates chunks
-  int max_tie_breaks = 64;
-  std::uint64_t max_chunks = 1000000;
+  Limits limits;
 };
 
 template <class S>
@@ -93,7 +93,7 @@ struct Analysis {
   ExecutedValue<S> v_plus_ac, v_bullet;
   // Where pi+_ac ties at s: V+_ac(s) when s plays each tied chunk (the other
   // states still free among their ties), as [lo, hi]; at most
-  // AnalysisOptions::max_tie_breaks evaluations in all.
+  // Limits::max_tie_breaks evaluations in all.
   std::map<int, std::vector<std::pair<std::vector<int>, ValueRange<S>>>> v_plus_ac_by_tie;
   OptimalChunkValues<S> v_star_ac;
   NStepFixedPoint<S> nstep;

@@ -9,6 +9,7 @@
 
 #include "mdp/chunk_limit.hpp"
 #include "mdp/chunk_tree.hpp"
+#include "mdp/limits.hpp"
 #include "mdp/parallel.hpp"
 
 namespace olc {
@@ -44,7 +45,7 @@ void strong_chunk_terms_at(const Mdp<S>& mdp, const DataDistribution<S>& data, i
 
 struct OlcOptions {
   bool strong = true;
-  std::uint64_t max_chunks = 1000000;  // over all start states
+  std::uint64_t max_chunks = Limits{}.max_chunks;  // over all start states
 };
 
 template <class S>

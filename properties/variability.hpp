@@ -273,7 +273,7 @@ LocalVariability<S> local_variability(const Mdp<S>& mdp, const DataDistribution<
 // Enumerates the supported chunks; throws ChunkLimitError past max_chunks.
 template <class S>
 GlobalVariability<S> global_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
-                                        const std::vector<S>& V, std::uint64_t max_chunks = 1000000);
+                                        const std::vector<S>& V, std::uint64_t max_chunks = Limits{}.max_chunks);
 
 // Compiled once per scalar in properties/variability.cpp.
 #define OLC_VARIABILITY_INSTANTIATIONS(PREFIX, S)                                                                     \

@@ -10,6 +10,7 @@
 
 #include "mdp/chunk_limit.hpp"
 #include "mdp/chunk_tree.hpp"
+#include "mdp/limits.hpp"
 #include "mdp/parallel.hpp"
 #include "solvers/executed_value.hpp"
 
@@ -52,7 +53,8 @@ std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution
 // open-loop in chunks: one chunk step is P°_D.
 template <class S>
 ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
-                                           std::uint64_t max_nodes = 50000000, const char* what = "V_ac");
+                                           std::uint64_t max_nodes = Limits{}.max_prefix_nodes(),
+                                           const char* what = "V_ac");
 
 template <class S>
 struct ChunkEntry {
@@ -79,7 +81,7 @@ struct ChunkedFixedPoint {
 // over c in supp(P_D(a_{t:t+h} | s_t)).
 template <class S>
 ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
-                                         std::uint64_t max_chunks = 1000000);
+                                         std::uint64_t max_chunks = Limits{}.max_chunks);
 
 // pi-bullet (thm:suboptdqc): the first action of every tied pi+_ac chunk.
 inline std::map<int, std::vector<int>> first_actions(const std::map<int, std::vector<std::vector<int>>>& chunks) {
@@ -106,7 +108,8 @@ struct OptimalChunkValues {
 // open-loop: the chunk-choice semi-MDP with every state free
 // (solvers/chunk_choice.hpp).
 template <class S>
-OptimalChunkValues<S> optimal_chunk_value(const Mdp<S>& mdp, int h, std::uint64_t max_nodes = 50000000);
+OptimalChunkValues<S> optimal_chunk_value(const Mdp<S>& mdp, int h,
+                                          std::uint64_t max_nodes = Limits{}.max_prefix_nodes());
 
 template <class S>
 struct NStepFixedPoint {

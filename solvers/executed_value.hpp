@@ -14,6 +14,7 @@
 #include <set>
 #include <vector>
 
+#include "mdp/limits.hpp"
 #include "mdp/mdp.hpp"
 #include "solvers/chunk_choice.hpp"
 #include "solvers/optimal.hpp"
@@ -80,7 +81,7 @@ ExecutedValue<S> closed_loop_value(const Mdp<S>& mdp, const std::map<int, std::v
 // InputError for a listed chunk that cannot be executed blind.
 template <class S>
 ExecutedValue<S> chunk_policy_value(const Mdp<S>& mdp, const std::map<int, std::vector<std::vector<int>>>& chunks,
-                                    int h = 0, std::uint64_t max_nodes = 50000000);
+                                    int h = 0, std::uint64_t max_nodes = Limits{}.max_prefix_nodes());
 
 // Compiled once per scalar in solvers/executed_value.cpp.
 #define OLC_EXECUTED_VALUE_INSTANTIATIONS(PREFIX, S)                                                         \

@@ -1,0 +1,36 @@
+// The limits and resources of one run, in one place: a tool fills them once
+// from its options and passes them down; every default is said here only.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+namespace olc {
+
+struct Limits {
+  // Supported (s_t, chunk) pairs over all start states (--max-chunks).
+  std::uint64_t max_chunks = 1000000;
+  // The chunk searches (V_ac, V+_ac, V*_ac) visit at most this many
+  // prefix-tree nodes per allowed chunk.
+  std::uint64_t prefixes_per_chunk = 50;
+  // V+_ac evaluations, one per tied chunk, over the whole instance.
+  int max_tie_breaks = 64;
+  // A floating-mode verdict left undecided is re-checked in exact arithmetic
+  // when the instance has at most this many states and supported chunks.
+  int exact_recheck_max_states = 200;
+  std::uint64_t exact_recheck_max_chunks = 20000;
+
+  // max_chunks * prefixes_per_chunk, saturating (never wraps).
+  constexpr std::uint64_t max_prefix_nodes() const {
+    const std::uint64_t most = std::numeric_limits<std::uint64_t>::max();
+    if (prefixes_per_chunk != 0 && max_chunks > most / prefixes_per_chunk) return most;
+    return max_chunks * prefixes_per_chunk;
+  }
+};
+
+// Worker threads of parallel_map (mdp/parallel.hpp): 0 means the machine's
+// cores. Set once by a tool (--threads) before any work starts.
+void set_worker_threads(unsigned threads);
+unsigned worker_threads();
+
+}  // namespace olc
