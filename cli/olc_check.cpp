@@ -1,14 +1,21 @@
 // olc_check: the full analysis of one MDP and its data: open-loop
 // consistency, every value of the theory, and the theorem panel.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/progress.hpp"
 #include "mdp/json_io.hpp"
 #include "mdp/out_of_memory.hpp"
 #include "mdp/representable.hpp"
+#include "mdp/run_control.hpp"
+#include "mdp/text.hpp"
 #include "olc/version.hpp"
 #include "properties/analysis.hpp"
 
@@ -27,147 +34,210 @@ struct Options {
   bool json_output = false;
   bool chunks = true;
   bool exact_recheck = true;
-  ReadOptions limits;  // the reader's limits (--max-input-bytes, ...)
+  // The readable report: significant digits of a value, p/q always, every tie, some states.
+  int exact_digits = 8;
+  bool full = false;
+  bool all_ties = false;
+  std::vector<std::string> states;
+  std::string progress = "auto";  // auto (a terminal), always, never
+  double timeout = 0;             // seconds; 0: none
+  ReadOptions limits;             // the reader's limits (--max-input-bytes, ...)
 };
 
 constexpr int exit_io = 1;
 
-// Exact values as "p/q" strings, MPFR as digit strings, doubles as numbers.
-json value(const Rational& x) { return to_text(x); }
-json value(const Mpfr& x) { return to_text(x); }
-json value(double x) { return x; }
+// olc-report/2 (docs/report-format.md): a point is {"value": text, "decimal":
+// number}; "value" is exact ("p/q" or an integer) in exact mode, the MPFR
+// value to its --digits digits, or the double to 17 significant digits (it
+// reads back to the same double); "decimal" is the nearest double (null when
+// the value is beyond a double's range).
+// The double nearest to x (to_double of a rational may truncate).
+double nearest_double(const Rational& x) {
+  const double d = to_double(x);
+  if (!std::isfinite(d)) return d;
+  double best = d;
+  Rational best_error = abs(Rational(d) - x);
+  for (double neighbour : {std::nextafter(d, -INFINITY), std::nextafter(d, INFINITY)}) {
+    if (!std::isfinite(neighbour)) continue;
+    const Rational error = abs(Rational(neighbour) - x);
+    if (error < best_error) best = neighbour, best_error = error;
+  }
+  return best;
+}
+double nearest_double(const Mpfr& x) { return to_double(x); }  // MPFR rounds to nearest
+double nearest_double(double x) { return x; }
+
+template <class S>
+json point(const S& x) {
+  const double d = nearest_double(x);
+  return {{"value", to_text(x)}, {"decimal", std::isfinite(d) ? json(d) : json(nullptr)}};
+}
+
+template <class S>
+json optional_point(bool present, const S& x) {
+  return present ? point(x) : json(nullptr);
+}
+
+// An interval is {"lo": point, "hi": point}, also when lo = hi.
+template <class S>
+json interval(const S& lo, const S& hi) {
+  return {{"lo", point(lo)}, {"hi", point(hi)}};
+}
 
 template <class S>
 json interval(const ExecutedValue<S>& e, int s) {
   if (e.lo.empty()) return nullptr;  // not evaluated (the report's not_evaluated says why)
-  if (e.exact_at(s)) return value(e.lo[static_cast<std::size_t>(s)]);
-  return json{{"lo", value(e.lo[static_cast<std::size_t>(s)])}, {"hi", value(e.hi[static_cast<std::size_t>(s)])}};
+  return interval(e.lo[static_cast<std::size_t>(s)], e.hi[static_cast<std::size_t>(s)]);
 }
 
 template <class S>
-std::string show(const S& x) {
-  if constexpr (is_exact<S>()) {
-    std::string exact = to_text(x);
-    if (exact.find('/') == std::string::npos) return exact;
-    std::ostringstream approx;
-    approx << std::setprecision(6) << to_double(x);
-    return exact + " (" + approx.str() + ")";
-  } else {
-    return to_text(x);
+json interval(const ValueRange<S>& r) {
+  return interval(r.lo, r.hi);
+}
+
+// x rounded to `digits` significant decimal digits ("0.33333333", "1.25e-12");
+// *exact says whether the text is x itself.
+std::string decimal(const Rational& x, int digits, bool* exact) {
+  // Without expression templates: an `auto` of an expression would dangle.
+  using Integer = boost::multiprecision::number<boost::multiprecision::gmp_int, boost::multiprecision::et_off>;
+  *exact = true;
+  if (x == 0) return "0";
+  const Integer p = abs(boost::multiprecision::numerator(x)), q = boost::multiprecision::denominator(x);
+  auto ten_to = [](long k) -> Integer { return boost::multiprecision::pow(Integer(10), static_cast<unsigned>(k)); };
+  // e = floor(log10(p / q)), from the digit counts and one comparison.
+  long e = static_cast<long>(p.str().size()) - static_cast<long>(q.str().size());
+  if (e >= 0 ? p < q * ten_to(e) : p * ten_to(-e) < q) --e;
+  auto rounded = [&](long exponent) {
+    const long k = digits - 1 - exponent;
+    const Integer num = k >= 0 ? Integer(p * ten_to(k)) : p, den = k >= 0 ? q : Integer(q * ten_to(-k));
+    *exact = num % den == 0;
+    return Integer((2 * num + den) / (2 * den));  // to nearest, halves away from 0
+  };
+  Integer r = rounded(e);
+  if (r == ten_to(digits)) r = rounded(++e);
+  std::string d = r.str();
+  while (d.size() > 1 && d.back() == '0') d.pop_back();
+  std::string out = x < 0 ? "-" : "";
+  if (e >= digits || e < -6) {  // scientific
+    out += d.substr(0, 1);
+    if (d.size() > 1) out += "." + d.substr(1);
+    return out + "e" + (e < 0 ? "-" : "+") + std::to_string(e < 0 ? -e : e);
   }
+  if (e < 0) return out + "0." + std::string(static_cast<std::size_t>(-e - 1), '0') + d;
+  const auto integer_digits = static_cast<std::size_t>(e + 1);
+  if (d.size() <= integer_digits) return out + d + std::string(integer_digits - d.size(), '0');
+  return out + d.substr(0, integer_digits) + "." + d.substr(integer_digits);
 }
 
-template <class S>
-std::string show_interval(const ExecutedValue<S>& e, int s) {
-  if (e.lo.empty()) return "not evaluated";
-  if (e.exact_at(s)) return show(e.lo[static_cast<std::size_t>(s)]);
-  return "[" + show(e.lo[static_cast<std::size_t>(s)]) + ", " + show(e.hi[static_cast<std::size_t>(s)]) + "]";
-}
+// Values in the readable report: --exact-digits significant digits; in exact
+// mode the exact p/q beside the decimal when it is short (or with --full),
+// and a decimal that is not the value itself marked "~".
+struct Show {
+  int digits = 8;
+  bool full = false;
+  static constexpr std::size_t short_fraction = 15;  // characters of a p/q shown anyway
 
-template <class S>
-std::string show_range(const ValueRange<S>& r) {
-  return r.lo == r.hi ? show(r.lo) : "[" + show(r.lo) + ", " + show(r.hi) + "]";
-}
+  std::string operator()(const Rational& x) const {
+    bool exact = false;
+    std::string d = decimal(x, digits, &exact);
+    if (exact) return d;
+    const std::string fraction = to_text(x);
+    if (full || fraction.size() <= short_fraction) return d + " (" + fraction + ")";
+    return "~" + d;
+  }
+  std::string operator()(const Mpfr& x) const {
+    return full ? to_text(x) : x.str(static_cast<std::streamsize>(digits), std::ios_base::fmtflags(0));
+  }
+  std::string operator()(double x) const {
+    if (full) return to_text(x);
+    std::ostringstream out;
+    out << std::setprecision(digits) << x;
+    return out.str();
+  }
+};
 
 const char* truth_key(Truth t) { return t == Truth::yes ? "holds" : t == Truth::no ? "fails" : "undecided"; }
-
-template <class S>
-json range_json(const ValueRange<S>& r) {
-  if (r.lo == r.hi) return value(r.lo);
-  return json{{"lo", value(r.lo)}, {"hi", value(r.hi)}};
-}
 
 template <class S, class Name>
 json row_json(const ResultRow<S>& row, Name name) {
   json t;
+  t["label"] = row.label;
   t["statement"] = row.statement;
   t["checked"] = row.corrected ? "corrected (reports/errata.md)" : "as printed";
   t["informational"] = row.informational;
   t["evaluated"] = !row.not_evaluated.has_value();
-  if (row.not_evaluated) t["not_evaluated"] = *row.not_evaluated;
+  t["not_evaluated"] = row.not_evaluated ? json(*row.not_evaluated) : json(nullptr);
   t["hypotheses_hold"] = truth_key(row.hypotheses_hold);
   json hypotheses = json::array();
-  for (const auto& h : row.hypotheses) {
-    json entry{{"name", h.name}, {"holds", truth_key(h.holds)}};
-    if (h.constant) entry["constant"] = value(*h.constant), entry["error"] = value(h.error);
-    if (!h.witness.empty()) entry["witness"] = h.witness;
-    hypotheses.push_back(entry);
-  }
+  for (const auto& h : row.hypotheses)
+    hypotheses.push_back({{"name", h.name},
+                          {"holds", truth_key(h.holds)},
+                          {"constant", h.constant ? point(*h.constant) : json(nullptr)},
+                          {"error", h.constant ? point(h.error) : json(nullptr)},
+                          {"witness", h.witness.empty() ? json(nullptr) : json(h.witness)}});
   t["hypotheses"] = hypotheses;
   t["verdict"] = verdict_key(row.verdict);
   t["holds"] = row.verdict == Verdict::holds;
+  // checks[0] is the result's main inequality; a result with a second
+  // inequality (corollary:vb's first one, ...) has it as its own entry.
   json checks = json::array();
-  for (const auto& c : row.checks) {
-    json entry{{"claim", c.claim},
-               {"lower_bound", c.lower_bound},
-               {"bound", value(c.bound)},
-               {"bound_error", value(c.bound_error)},
-               {"actual", range_json(c.actual)},
-               {"actual_error", value(c.actual_error)},
-               {"margin", value(c.margin)},
-               {"verdict", verdict_key(c.verdict)}};
-    if (c.witness >= 0) entry["witness_state"] = name(c.witness);
-    checks.push_back(entry);
-  }
+  for (const auto& c : row.checks)
+    checks.push_back({{"claim", c.claim},
+                      {"lower_bound", c.lower_bound},
+                      {"bound", point(c.bound)},
+                      {"bound_error", point(c.bound_error)},
+                      {"actual", interval(c.actual)},
+                      {"actual_error", point(c.actual_error)},
+                      {"margin", point(c.margin)},
+                      {"verdict", verdict_key(c.verdict)},
+                      {"witness_state", c.witness >= 0 ? json(name(c.witness)) : json(nullptr)}});
   t["checks"] = checks;
-  if (!row.checks.empty()) {  // the main inequality, flat, for quick reading
-    const auto& c = row.main();
-    t["bound"] = value(c.bound);
-    t["actual"] = range_json(c.actual);
-    if (c.witness >= 0) t["witness_state"] = name(c.witness);
-  }
-  if (!row.recheck.empty()) t["recheck"] = row.recheck;
-  if (!row.note.empty()) t["note"] = row.note;
+  t["recheck"] = row.recheck.empty() ? json(nullptr) : json(row.recheck);
+  t["note"] = row.note.empty() ? json(nullptr) : json(row.note);
   return t;
+}
+
+// Every verdict of a checked row, in the order of the summary line.
+constexpr Verdict summary_verdicts[] = {Verdict::holds,
+                                        Verdict::violated,
+                                        Verdict::undecided,
+                                        Verdict::out_of_scope,
+                                        Verdict::holds_for_some_choices,
+                                        Verdict::not_evaluated};
+
+template <class S>
+std::map<Verdict, int> verdict_counts(const std::vector<ResultRow<S>>& rows) {
+  std::map<Verdict, int> counts;
+  for (Verdict v : summary_verdicts) counts[v] = 0;
+  for (const auto& row : rows)
+    if (!row.informational) ++counts[row.verdict];
+  return counts;
 }
 
 template <class S>
 std::string summary_line(const std::vector<ResultRow<S>>& rows) {
-  int checked = 0, holds = 0, some = 0, violated = 0, undecided = 0, out_of_scope = 0, not_evaluated = 0;
-  for (const auto& row : rows) {
-    if (row.informational) continue;
-    ++checked;
-    switch (row.verdict) {
-      case Verdict::holds:
-        ++holds;
-        break;
-      case Verdict::holds_for_some_choices:
-        ++some;
-        break;
-      case Verdict::violated:
-        ++violated;
-        break;
-      case Verdict::undecided:
-        ++undecided;
-        break;
-      case Verdict::out_of_scope:
-        ++out_of_scope;
-        break;
-      default:
-        ++not_evaluated;
-    }
-  }
+  auto counts = verdict_counts(rows);
+  int checked = 0;
+  for (const auto& [verdict, count] : counts) checked += count;
   std::ostringstream out;
-  out << checked << " results checked: " << holds << " hold, " << violated << " VIOLATED, " << undecided
-      << " undecided within rounding, " << out_of_scope << " out of scope (hypotheses fail)";
-  if (some) out << ", " << some << " hold only for some choices at uncovered states";
-  if (not_evaluated) out << ", " << not_evaluated << " not evaluated";
+  out << checked << " results checked: " << counts[Verdict::holds] << " hold, " << counts[Verdict::violated]
+      << " VIOLATED, " << counts[Verdict::undecided] << " undecided within rounding, " << counts[Verdict::out_of_scope]
+      << " out of scope (hypotheses fail)";
+  if (int some = counts[Verdict::holds_for_some_choices])
+    out << ", " << some << " hold only for some choices at uncovered states";
+  if (int missing = counts[Verdict::not_evaluated]) out << ", " << missing << " not evaluated";
   return out.str();
 }
 
 template <class S>
 json summary_json(const std::vector<ResultRow<S>>& rows) {
   json counts = json::object();
-  for (const auto& row : rows)
-    if (!row.informational) {
-      const char* key = verdict_key(row.verdict);
-      counts[key] = counts.value(key, 0) + 1;
-    }
+  for (const auto& [verdict, count] : verdict_counts(rows)) counts[verdict_key(verdict)] = count;
   return {{"line", summary_line(rows)}, {"counts", counts}};
 }
 
 template <class S, class Name>
-void panel_text(std::ostringstream& text, const ResultRow<S>& row, Name name) {
+void panel_text(std::ostringstream& text, const ResultRow<S>& row, Name name, const Show& show) {
   text << "  " << row.label << ": " << row.statement << "\n";
   const char* hypotheses = row.hypotheses_hold == Truth::yes  ? "hold"
                            : row.hypotheses_hold == Truth::no ? "do NOT hold"
@@ -178,7 +248,7 @@ void panel_text(std::ostringstream& text, const ResultRow<S>& row, Name name) {
     text << "      - " << h.name << ": ";
     if (h.constant) {
       text << show(*h.constant);
-      if (h.error != S(0)) text << " (error <= " << to_text(h.error) << ")";
+      if (h.error != S(0)) text << " (error <= " << show(h.error) << ")";
       if (h.holds != Truth::yes) text << ", " << truth_text(h.holds);
     } else {
       text << truth_text(h.holds);
@@ -190,34 +260,50 @@ void panel_text(std::ostringstream& text, const ResultRow<S>& row, Name name) {
     text << "    not evaluated: " << *row.not_evaluated << "\n";
     return;
   }
+  auto range = [&](const ValueRange<S>& r) {
+    return r.lo == r.hi ? show(r.lo) : "[" + show(r.lo) + ", " + show(r.hi) + "]";
+  };
   for (const auto& c : row.checks) {
     text << "    " << c.claim << ": ";
     if (row.informational) {
-      text << "attained " << show_range(c.actual);
+      text << "attained " << range(c.actual);
       if (c.witness >= 0) text << " at " << name(c.witness);
       text << "   (a tightness result: nothing to violate)\n";
       continue;
     }
-    text << (c.lower_bound ? "lower bound " : "bound ") << show(c.bound) << "   actual " << show_range(c.actual);
+    text << (c.lower_bound ? "lower bound " : "bound ") << show(c.bound) << "   actual " << range(c.actual);
     if (c.witness >= 0) text << " at " << name(c.witness);
     text << "   " << verdict_text(c.verdict);
     if (c.bound_error + c.actual_error != S(0))
-      text << " (margin " << to_text(c.margin) << ", error bound " << to_text(c.bound_error + c.actual_error) << ")";
+      text << " (margin " << show(c.margin) << ", error bound " << show(c.bound_error + c.actual_error) << ")";
     text << "\n";
   }
   if (!row.recheck.empty()) text << "    " << row.recheck << "\n";
   if (!row.note.empty()) text << "    note: " << row.note << "\n";
 }
 
+// The state indices --states names (all states when it is empty; else the
+// data's start states on a large instance).
 template <class S>
-int report(const Instance<S>& instance, const Options& options, const Instance<Rational>* exact) {
-  AnalysisOptions analysis_options;
-  analysis_options.chunks = options.chunks;
-  analysis_options.max_chunks = options.max_chunks;
-  // Everything is computed before anything is printed: a bad input found
-  // late still prints nothing but the error.
-  auto a = analyse_instance(instance, analysis_options);
-  if (exact && options.exact_recheck) recheck_exactly(a, *exact, analysis_options);
+std::vector<int> shown_states(const Mdp<S>& mdp, const Options& options, const OlcResult<S>& olc) {
+  std::vector<int> shown;
+  if (!options.states.empty()) {
+    for (const auto& wanted : options.states) {
+      int found = -1;
+      for (int s = 0; s < mdp.num_states(); ++s)
+        if (mdp.state_names[static_cast<std::size_t>(s)] == wanted) found = s;
+      if (found < 0) throw InputError("--states", "unknown state " + quoted_name(wanted));
+      shown.push_back(found);
+    }
+    return shown;
+  }
+  for (int s = 0; s < mdp.num_states(); ++s)
+    if (mdp.num_states() <= 40 || olc.per_state.count(s)) shown.push_back(s);
+  return shown;
+}
+
+template <class S>
+json report_json(const Instance<S>& instance, const Analysis<S>& a, const Options& options) {
   const auto& mdp = instance.mdp;
   auto name = [&](int s) { return mdp.state_names[static_cast<std::size_t>(s)]; };
   auto chunk_json = [&](const std::vector<int>& c) {
@@ -225,6 +311,125 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
     for (int x : c) out.push_back(mdp.action_names[static_cast<std::size_t>(x)]);
     return out;
   };
+  auto list = [&](const std::vector<int>& states) {
+    json l = json::array();
+    for (int s : states) l.push_back(name(s));
+    return l;
+  };
+  std::size_t transitions = 0;
+  for (const auto& row : mdp.transitions) transitions += row.size();
+  const bool olc = a.has("olc"), chunks = options.chunks;
+  json out;
+  out["format"] = "olc-report/2";
+  out["tool"] = "olc_check";
+  out["version"] = {{"olc", OLC_VERSION}, {"commit", OLC_GIT_COMMIT}};
+  out["scalar"] = options.scalar;
+  out["digits"] = options.scalar == "mpfr" ? json(options.digits) : json(nullptr);
+  out["chunks"] = chunks;
+  out["gamma"] = point(mdp.gamma);
+  out["h"] = instance.h;
+  out["n"] = instance.n;
+  out["num_states"] = mdp.num_states();
+  out["num_actions"] = mdp.num_actions();
+  out["num_transitions"] = transitions;
+  out["support"] = list(a.support);
+  out["reward_scale"] = {
+      {"rescaled", a.scale.rescaled}, {"offset", point(a.scale.offset)}, {"range", point(a.scale.range)}};
+  out["supported_chunks"] = chunks ? json(a.supported_chunks) : json(nullptr);
+  json not_evaluated = json::object();
+  for (const auto& [quantity, reason] : a.not_evaluated) not_evaluated[quantity] = reason;
+  out["not_evaluated"] = not_evaluated;
+  out["weak_eps"] = optional_point(olc, a.olc.weak_eps);
+  out["weak_witness"] =
+      olc ? json{{"state", name(a.olc.weak_state)}, {"h_prime", a.olc.per_state.at(a.olc.weak_state).weak_step}}
+          : json(nullptr);
+  out["strong_eps"] = optional_point(olc && chunks, a.olc.strong_eps);
+  if (olc && chunks) {
+    const auto& w = a.olc.per_state.at(a.olc.strong_state);
+    out["strong_witness"] = {{"state", name(a.olc.strong_state)},
+                             {"h_prime", w.strong_step},
+                             {"chunk", w.strong_chunk.empty() ? json(nullptr) : chunk_json(w.strong_chunk)}};
+  } else {
+    out["strong_witness"] = nullptr;
+  }
+  const bool star = a.has("olc_star");
+  out["data_star"] = {
+      {"source", a.data_star.source},
+      {"optimal", truth_key(a.data_star_optimal.optimal)},
+      {"optimality_witness", a.data_star_optimal.witness.empty() ? json(nullptr) : json(a.data_star_optimal.witness)},
+      {"weak_eps", optional_point(star, a.olc_star.weak_eps)},
+      {"strong_eps", optional_point(star && chunks, a.olc_star.strong_eps)}};
+  out["data_obeys_dynamics"] = {{"empirical", a.dynamics.empirical}, {"tv", point(a.dynamics.tv)}};
+  // The data's other properties (where they apply).
+  out["eps_deterministic"] = point(a.determinism.eps);
+  out["shortcut_theta"] = point(a.shortcuts.theta);
+  // def:suboptdata-complete defines both for every n >= 1.
+  out["delta_n"] = point(a.suboptimality.delta);
+  out["delta_tilde_n"] = point(a.suboptimality.delta_tilde);
+  out["theta_L"] = optional_point(chunks, a.local_variability.theta);
+  out["theta_G"] = optional_point(chunks && a.has("theta_G"), a.global_variability.theta);
+  out["alpha_mix"] =
+      optional_point(chunks && a.has("open_loop_mix") && a.open_loop_mix.decomposable &&
+                         !a.open_loop_mix.star.components.empty() && !a.open_loop_mix.open_loop.components.empty(),
+                     a.open_loop_mix.alpha);
+  json per_state = json::object();
+  for (int s = 0; s < mdp.num_states(); ++s) {
+    json entry;
+    const auto olc_at = a.olc.per_state.find(s);
+    const bool in_support = olc_at != a.olc.per_state.end();
+    entry["weak_eps"] = in_support ? point(olc_at->second.weak_eps) : json(nullptr);
+    entry["weak_h_prime"] = in_support ? json(olc_at->second.weak_step) : json(nullptr);
+    entry["strong_eps"] = in_support && chunks ? point(olc_at->second.strong_eps) : json(nullptr);
+    entry["strong_h_prime"] = in_support && chunks ? json(olc_at->second.strong_step) : json(nullptr);
+    entry["strong_chunk"] = in_support && chunks && !olc_at->second.strong_chunk.empty()
+                                ? chunk_json(olc_at->second.strong_chunk)
+                                : json(nullptr);
+    entry["V_star"] = point(a.optimal.V[static_cast<std::size_t>(s)]);
+    const auto vhat_ac = a.vhat_ac.find(s);
+    entry["Vhat_ac"] = vhat_ac != a.vhat_ac.end() ? point(vhat_ac->second) : json(nullptr);
+    entry["V_ac"] = interval(a.v_ac, s);
+    const auto fixed_point = a.fixed_point.V.find(s);
+    const bool has_fixed_point = chunks && fixed_point != a.fixed_point.V.end();
+    entry["Vhat_plus_ac"] = has_fixed_point ? point(fixed_point->second) : json(nullptr);
+    entry["pi_plus_ac"] = nullptr;
+    entry["V_plus_ac_by_tie"] = nullptr;
+    if (has_fixed_point) {
+      json ties = json::array();
+      for (const auto& c : a.fixed_point.best.at(s)) ties.push_back(chunk_json(c));
+      entry["pi_plus_ac"] = ties;
+      json by_tie = json::array();
+      if (auto by = a.v_plus_ac_by_tie.find(s); by != a.v_plus_ac_by_tie.end())
+        for (const auto& [chunk, range] : by->second)
+          by_tie.push_back({{"chunk", chunk_json(chunk)}, {"V_plus_ac", interval(range)}});
+      entry["V_plus_ac_by_tie"] = by_tie;
+    }
+    entry["V_plus_ac"] = chunks ? interval(a.v_plus_ac, s) : json(nullptr);
+    entry["V_bullet"] = chunks ? interval(a.v_bullet, s) : json(nullptr);
+    entry["V_star_ac"] = optional_point(chunks && !a.v_star_ac.V.empty(),
+                                        a.v_star_ac.V.empty() ? S(0) : a.v_star_ac.V[static_cast<std::size_t>(s)]);
+    const auto nstep = a.nstep.V.find(s);
+    entry["Vhat_plus_n"] = nstep != a.nstep.V.end() ? point(nstep->second) : json(nullptr);
+    entry["V_plus_n"] = interval(a.v_plus_n, s);
+    per_state[name(s)] = entry;
+  }
+  out["per_state"] = per_state;
+  out["uncovered_states"] = {{"V_ac", list(a.v_ac.uncovered)},
+                             {"V_plus_n", list(a.v_plus_n.uncovered)},
+                             {"V_plus_ac", chunks ? list(a.v_plus_ac.uncovered) : json(nullptr)},
+                             {"V_bullet", chunks ? list(a.v_bullet.uncovered) : json(nullptr)}};
+  out["summary"] = summary_json(a.theorems);
+  json theorems = json::object();
+  for (const auto& row : a.theorems) theorems[row.label] = row_json(row, name);
+  out["theorems"] = theorems;
+  return out;
+}
+
+template <class S>
+std::string report_text(const Instance<S>& instance, const Analysis<S>& a, const Options& options,
+                        const std::vector<int>& shown) {
+  const auto& mdp = instance.mdp;
+  const Show show{options.exact_digits, options.full};
+  auto name = [&](int s) { return mdp.state_names[static_cast<std::size_t>(s)]; };
   auto chunk_text = [&](const std::vector<int>& c) {
     std::string out = "(";
     for (std::size_t i = 0; i < c.size(); ++i)
@@ -236,130 +441,28 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
     for (int s : states) out += (out.empty() ? "" : ", ") + name(s);
     return out;
   };
-  const bool violated = any_violated(a.theorems);
+  auto show_interval = [&](const ExecutedValue<S>& e, int s) {
+    if (e.lo.empty()) return std::string("not evaluated");
+    if (e.exact_at(s)) return show(e.lo[static_cast<std::size_t>(s)]);
+    return "[" + show(e.lo[static_cast<std::size_t>(s)]) + ", " + show(e.hi[static_cast<std::size_t>(s)]) + "]";
+  };
+  auto show_range = [&](const ValueRange<S>& r) {
+    return r.lo == r.hi ? show(r.lo) : "[" + show(r.lo) + ", " + show(r.hi) + "]";
+  };
+  // Ties beyond these are counted, not listed (--all-ties lists them).
+  const std::size_t ties_listed = options.all_ties ? SIZE_MAX : 3;
   std::size_t transitions = 0;
   for (const auto& row : mdp.transitions) transitions += row.size();
 
-  if (options.json_output) {
-    json out;
-    out["format"] = "olc-report/1";
-    out["version"] = {{"olc", OLC_VERSION}, {"commit", OLC_GIT_COMMIT}};
-    out["scalar"] = options.scalar;
-    out["gamma"] = value(mdp.gamma);
-    out["h"] = instance.h;
-    out["n"] = instance.n;
-    out["num_states"] = mdp.num_states();
-    out["num_actions"] = mdp.num_actions();
-    out["num_transitions"] = transitions;
-    json sup = json::array();
-    for (int s : a.support) sup.push_back(name(s));
-    out["support"] = sup;
-    out["reward_scale"] = {
-        {"rescaled", a.scale.rescaled}, {"offset", value(a.scale.offset)}, {"range", value(a.scale.range)}};
-    if (options.chunks) out["supported_chunks"] = a.supported_chunks;
-    json not_evaluated = json::object();
-    for (const auto& [quantity, reason] : a.not_evaluated) not_evaluated[quantity] = reason;
-    out["not_evaluated"] = not_evaluated;
-    if (!a.has("olc")) {
-      out["weak_eps"] = nullptr;
-      out["strong_eps"] = nullptr;
-    } else {
-      out["weak_eps"] = value(a.olc.weak_eps);
-      out["weak_witness"] = {{"state", name(a.olc.weak_state)},
-                             {"h_prime", a.olc.per_state.at(a.olc.weak_state).weak_step}};
-    }
-    if (a.has("olc") && options.chunks) {
-      const auto& w = a.olc.per_state.at(a.olc.strong_state);
-      out["strong_eps"] = value(a.olc.strong_eps);
-      out["strong_witness"] = {{"state", name(a.olc.strong_state)}, {"h_prime", w.strong_step}};
-      if (!w.strong_chunk.empty()) out["strong_witness"]["chunk"] = chunk_json(w.strong_chunk);
-    } else if (a.has("olc")) {
-      out["strong_eps"] = nullptr;
-    }
-    out["data_star"] = {{"source", a.data_star.source},
-                        {"optimal", truth_key(a.data_star_optimal.optimal)},
-                        {"weak_eps", a.has("olc_star") ? value(a.olc_star.weak_eps) : json(nullptr)}};
-    if (options.chunks)
-      out["data_star"]["strong_eps"] = a.has("olc_star") ? value(a.olc_star.strong_eps) : json(nullptr);
-    if (!a.data_star_optimal.witness.empty()) out["data_star"]["optimality_witness"] = a.data_star_optimal.witness;
-    out["data_obeys_dynamics"] = {{"empirical", a.dynamics.empirical}, {"tv", value(a.dynamics.tv)}};
-    // The data's other properties (where they apply).
-    out["eps_deterministic"] = value(a.determinism.eps);
-    out["shortcut_theta"] = value(a.shortcuts.theta);
-    // def:suboptdata-complete defines both for every n >= 1.
-    out["delta_n"] = value(a.suboptimality.delta);
-    out["delta_tilde_n"] = value(a.suboptimality.delta_tilde);
-    if (options.chunks) {
-      out["theta_L"] = value(a.local_variability.theta);
-      out["theta_G"] = value(a.global_variability.theta);
-      if (a.open_loop_mix.decomposable && !a.open_loop_mix.star.components.empty() &&
-          !a.open_loop_mix.open_loop.components.empty())
-        out["alpha_mix"] = value(a.open_loop_mix.alpha);
-    }
-    json per_state = json::object();
-    for (int s = 0; s < mdp.num_states(); ++s) {
-      json entry;
-      if (auto it = a.olc.per_state.find(s); it != a.olc.per_state.end()) {
-        entry["weak_eps"] = value(it->second.weak_eps);
-        entry["weak_h_prime"] = it->second.weak_step;
-        if (options.chunks) {
-          entry["strong_eps"] = value(it->second.strong_eps);
-          entry["strong_h_prime"] = it->second.strong_step;
-          if (!it->second.strong_chunk.empty()) entry["strong_chunk"] = chunk_json(it->second.strong_chunk);
-        }
-      }
-      entry["V_star"] = value(a.optimal.V[static_cast<std::size_t>(s)]);
-      if (auto it = a.vhat_ac.find(s); it != a.vhat_ac.end()) entry["Vhat_ac"] = value(it->second);
-      entry["V_ac"] = interval(a.v_ac, s);
-      if (options.chunks) {
-        if (auto it = a.fixed_point.V.find(s); it != a.fixed_point.V.end()) {
-          entry["Vhat_plus_ac"] = value(it->second);
-          json ties = json::array();
-          for (const auto& c : a.fixed_point.best.at(s)) ties.push_back(chunk_json(c));
-          entry["pi_plus_ac"] = ties;
-          if (auto by = a.v_plus_ac_by_tie.find(s); by != a.v_plus_ac_by_tie.end()) {
-            json list = json::array();
-            for (const auto& [chunk, range] : by->second)
-              list.push_back(
-                  {{"chunk", chunk_json(chunk)},
-                   {"V_plus_ac",
-                    range.lo == range.hi ? value(range.lo) : json{{"lo", value(range.lo)}, {"hi", value(range.hi)}}}});
-            entry["V_plus_ac_by_tie"] = list;
-          }
-        }
-        entry["V_plus_ac"] = interval(a.v_plus_ac, s);
-        entry["V_bullet"] = interval(a.v_bullet, s);
-        entry["V_star_ac"] = a.v_star_ac.V.empty() ? json(nullptr) : value(a.v_star_ac.V[static_cast<std::size_t>(s)]);
-      }
-      if (auto it = a.nstep.V.find(s); it != a.nstep.V.end()) entry["Vhat_plus_n"] = value(it->second);
-      entry["V_plus_n"] = interval(a.v_plus_n, s);
-      per_state[name(s)] = entry;
-    }
-    out["per_state"] = per_state;
-    json uncovered = json::object();
-    auto list = [&](const std::vector<int>& states) {
-      json l = json::array();
-      for (int s : states) l.push_back(name(s));
-      return l;
-    };
-    uncovered["V_ac"] = list(a.v_ac.uncovered);
-    uncovered["V_plus_n"] = list(a.v_plus_n.uncovered);
-    if (options.chunks)
-      uncovered["V_plus_ac"] = list(a.v_plus_ac.uncovered), uncovered["V_bullet"] = list(a.v_bullet.uncovered);
-    out["uncovered_states"] = uncovered;
-    json theorems = json::object();
-    for (const auto& row : a.theorems) theorems[row.label] = row_json(row, name);
-    out["summary"] = summary_json(a.theorems);
-    out["theorems"] = theorems;
-    std::cout << out.dump(2) << "\n";
-    return violated ? exit_violated : 0;
-  }
-
   std::ostringstream text;
-  text << "olc_check " << options.file << "\n";
-  text << "  verdict: " << summary_line(a.theorems) << "\n";
+  text << options.file << ": " << summary_line(a.theorems) << "\n";
   text << "  scalar: " << options.scalar
-       << (options.scalar == "mpfr" ? " (" + std::to_string(options.digits) + " digits)" : std::string()) << "\n";
+       << (options.scalar == "mpfr" ? " (" + std::to_string(options.digits) + " digits)" : std::string())
+       << "; values to " << options.exact_digits << " significant digits"
+       << (is_exact<S>() ? std::string(options.full ? ", each with its exact p/q"
+                                                    : ", with the exact p/q when short (~: rounded; --full)")
+                         : std::string())
+       << "\n";
   text << "  MDP: " << mdp.num_states() << " states, " << mdp.num_actions() << " actions, " << transitions
        << " transitions, gamma = " << show(mdp.gamma) << "\n";
   text << "  chunk length h = " << instance.h << ", n-step length n = " << instance.n << "\n";
@@ -374,20 +477,20 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
     for (const auto& [quantity, reason] : a.not_evaluated) text << "    " << quantity << ": " << reason << "\n";
   }
   text << "\nOpen-loop consistency (def:olc)\n";
-  if (!a.has("olc"))
+  if (!a.has("olc")) {
     text << "  not evaluated: " << a.not_evaluated.at("olc") << "\n";
-  else
+  } else {
     text << "  weak   eps_h = " << show(a.olc.weak_eps) << "   attained at s_t = " << name(a.olc.weak_state)
          << ", h' = " << a.olc.per_state.at(a.olc.weak_state).weak_step << "\n";
-  if (!a.has("olc")) {
-  } else if (options.chunks) {
-    const auto& w = a.olc.per_state.at(a.olc.strong_state);
-    text << "  strong eps_h = " << show(a.olc.strong_eps) << "   attained at s_t = " << name(a.olc.strong_state)
-         << ", h' = " << w.strong_step;
-    if (!w.strong_chunk.empty()) text << ", chunk " << chunk_text(w.strong_chunk);
-    text << "\n";
-  } else {
-    text << "  strong eps_h: not computed (--no-chunks)\n";
+    if (options.chunks) {
+      const auto& w = a.olc.per_state.at(a.olc.strong_state);
+      text << "  strong eps_h = " << show(a.olc.strong_eps) << "   attained at s_t = " << name(a.olc.strong_state)
+           << ", h' = " << w.strong_step;
+      if (!w.strong_chunk.empty()) text << ", chunk " << chunk_text(w.strong_chunk);
+      text << "\n";
+    } else {
+      text << "  strong eps_h: not computed (--no-chunks)\n";
+    }
   }
   if (a.dynamics.empirical)
     text << "  assumption:data (next states follow T given the history): the recorded data is " << show(a.dynamics.tv)
@@ -400,24 +503,23 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
                      a.data_star_optimal.witness)
        << "; weak eps_h = " << (a.has("olc_star") ? show(a.olc_star.weak_eps) : std::string("not evaluated"));
   if (options.chunks && a.has("olc_star")) text << ", strong eps_h = " << show(a.olc_star.strong_eps);
-  // Every state when there are few; else the support (--json has them all).
-  std::vector<int> shown;
-  for (int s = 0; s < mdp.num_states(); ++s)
-    if (mdp.num_states() <= 40 || a.olc.per_state.count(s)) shown.push_back(s);
   text << "\n  T is " << show(a.determinism.eps) << "-deterministic; free of theta_h-stochastic shortcuts (def:ss, "
        << "discounted) with theta_h = " << show(a.shortcuts.theta) << "\n";
   text << "  n-step sub-optimality (n = " << instance.n << "): delta_n = " << show(a.suboptimality.delta)
        << ", delta~_n = " << show(a.suboptimality.delta_tilde) << "\n";
   if (options.chunks) {
     text << "  optimality variability (def:opt-var): theta_L = " << show(a.local_variability.theta)
-         << ", theta_G = " << show(a.global_variability.theta) << "\n";
+         << ", theta_G = " << (a.has("theta_G") ? show(a.global_variability.theta) : std::string("not evaluated"))
+         << "\n";
     if (a.open_loop_mix.decomposable && !a.open_loop_mix.star.components.empty() &&
         !a.open_loop_mix.open_loop.components.empty())
       text << "  open-loop data mix: alpha = " << show(a.open_loop_mix.alpha) << "\n";
   }
   text << "\nValues per state";
-  if (static_cast<int>(shown.size()) < mdp.num_states())
-    text << " (the " << shown.size() << " start states of the data; --json lists all " << mdp.num_states() << ")";
+  if (!options.states.empty())
+    text << " (--states: " << shown.size() << " of " << mdp.num_states() << ")";
+  else if (static_cast<int>(shown.size()) < mdp.num_states())
+    text << " (the " << shown.size() << " start states of the data; --states NAMES or --json for the others)";
   text << "\n";
   for (int s : shown) {
     text << "  " << name(s) << ":\n    V* = " << show(a.optimal.V[static_cast<std::size_t>(s)]);
@@ -427,12 +529,23 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
       if (auto it = a.fixed_point.V.find(s); it != a.fixed_point.V.end()) {
         text << "    Vhat+_ac = " << show(it->second) << "   pi+_ac = ";
         const auto& ties = a.fixed_point.best.at(s);
-        for (std::size_t i = 0; i < ties.size(); ++i) text << (i ? " | " : "") << chunk_text(ties[i]);
-        if (ties.size() > 1) text << " (tie)";
+        if (ties.size() > ties_listed) text << ties.size() << " tied chunks, e.g. ";
+        for (std::size_t i = 0; i < ties.size() && i < ties_listed; ++i)
+          text << (i ? " | " : "") << chunk_text(ties[i]);
+        if (ties.size() > ties_listed)
+          text << " (--all-ties lists them)";
+        else if (ties.size() > 1)
+          text << " (tie)";
         text << "\n";
-        if (auto by = a.v_plus_ac_by_tie.find(s); by != a.v_plus_ac_by_tie.end())
+        if (auto by = a.v_plus_ac_by_tie.find(s); by != a.v_plus_ac_by_tie.end()) {
+          std::size_t listed = 0;
           for (const auto& [chunk, range] : by->second)
-            text << "      V+_ac if " << name(s) << " plays " << chunk_text(chunk) << ": " << show_range(range) << "\n";
+            if (listed++ < ties_listed)
+              text << "      V+_ac if " << name(s) << " plays " << chunk_text(chunk) << ": " << show_range(range)
+                   << "\n";
+          if (by->second.size() > ties_listed)
+            text << "      (V+_ac for " << by->second.size() - ties_listed << " more tied chunks: --all-ties)\n";
+        }
       }
       text << "    V+_ac = " << show_interval(a.v_plus_ac, s) << "   V-bullet = " << show_interval(a.v_bullet, s)
            << "   V*_ac = "
@@ -452,10 +565,26 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
   if (options.chunks) uncovered_line("V+_ac", a.v_plus_ac), uncovered_line("V-bullet", a.v_bullet);
   uncovered_line("V+_n", a.v_plus_n);
   text << "\nTheorem panel (bound beside what this instance shows; in reward units)\n";
-  text << "  " << summary_line(a.theorems) << "\n";
-  for (const auto& row : a.theorems) panel_text(text, row, name);
-  std::cout << text.str();
-  return violated ? exit_violated : 0;
+  for (const auto& row : a.theorems) panel_text(text, row, name, show);
+  return text.str();
+}
+
+template <class S>
+int report(const Instance<S>& instance, const Options& options, const Instance<Rational>* exact) {
+  AnalysisOptions analysis_options;
+  analysis_options.chunks = options.chunks;
+  analysis_options.max_chunks = options.max_chunks;
+  // Everything is computed before anything is printed: a bad input found
+  // late still prints nothing but the error.
+  if (!options.states.empty()) shown_states(instance.mdp, options, OlcResult<S>{});  // names checked first
+  auto a = analyse_instance(instance, analysis_options);
+  if (exact && options.exact_recheck) recheck_exactly(a, *exact, analysis_options);
+  const std::string out = options.json_output
+                              ? report_json(instance, a, options).dump(2) + "\n"
+                              : report_text(instance, a, options, shown_states(instance.mdp, options, a.olc));
+  run_control().finish();
+  std::cout << out;
+  return any_violated(a.theorems) ? exit_violated : 0;
 }
 
 }  // namespace
@@ -465,7 +594,7 @@ int main(int argc, char** argv) {
       "olc_check: exact analysis of a tabular MDP and its offline data against the theory of action-chunking "
       "Q-learning (\"Decoupled Q-Chunking\"): open-loop consistency, every value the theory speaks of, and each "
       "theorem's bound beside what the instance shows.\n"
-      "Exit codes: 0 success; 1 a file could not be read or the report written; 2 bad input or a limit exceeded "
+      "Exit codes: 0 success; 1 a file could not be read or the report written; 2 bad input or a limit exceeded (--max-*, --timeout) "
       "(nothing else printed); 3 a result's computed "
       "hypotheses hold and its bound is certainly VIOLATED, beyond the certified error bound in the floating modes "
       "(a counterexample to the paper; never for a row undecided within rounding)."};
@@ -491,7 +620,32 @@ int main(int argc, char** argv) {
   app.add_flag(
       "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
       "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
-  app.add_flag("--json", options.json_output, "print one JSON object (olc-report/1) instead of the readable report");
+  app.add_flag("--json", options.json_output,
+               "print one JSON object (olc-report/2, docs/report-format.md: every value exact, every state) instead of "
+               "the readable report");
+  app.add_option("--exact-digits", options.exact_digits,
+                 "readable report: significant decimal digits of each value (exact mode adds the exact p/q when it "
+                 "is at most 15 characters, and marks a rounded decimal with ~)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_flag("--full", options.full,
+               "readable report: every exact value also as p/q (MPFR and double: all their digits)");
+  app.add_flag("--all-ties", options.all_ties,
+               "readable report: list every tied chunk of pi+_ac (by default three, and how many there are)");
+  app.add_option("--states", options.states,
+                 "readable report: show the values of these states only (names, comma-separated; by default every "
+                 "state, or the data's start states past 40 states)")
+      ->delimiter(',');
+  app.add_option("--progress", options.progress,
+                 "progress of each long stage on standard error: auto (when it is a terminal), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
+  app.add_flag(
+      "-q,--quiet", [&](std::int64_t) { options.progress = "never"; },
+      "no progress on standard error (--progress never)");
+  app.add_option("--timeout", options.timeout,
+                 "stop after SECONDS (exit 2, one line naming the stage that was running, nothing on standard output)")
+      ->check(CLI::PositiveNumber);
   app.add_flag(
       "--no-exact-recheck", [&](std::int64_t) { options.exact_recheck = false; },
       "in the floating modes, leave rows undecided within rounding as they are instead of re-deciding them in exact "
@@ -524,8 +678,17 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : exit_bad_input;
   }
   throw_bad_alloc_from_gmp();
+  if (options.timeout > 0)
+    run_control().set_deadline(RunControl::Clock::now() + std::chrono::duration_cast<RunControl::Clock::duration>(
+                                                              std::chrono::duration<double>(options.timeout)));
+  if (options.progress == "always" || (options.progress == "auto" && isatty(STDERR_FILENO)))
+    run_control().set_sink(cli::terminal_progress("olc_check"));
   int status = 0;
   try {
+    // The progress line is cleared before the report or an error is printed.
+    struct ClearProgress {
+      ~ClearProgress() { run_control().finish(); }
+    } clear_progress;
     // "-" reads standard input (once: both readings below parse the same text).
     std::optional<std::string> text;
     if (options.file == "-") {
@@ -564,6 +727,9 @@ int main(int argc, char** argv) {
         status = report(convert_instance<double>(exact), options, recheck);
       }
     }
+  } catch (const TimeoutError& e) {
+    std::cerr << "olc_check: " << options.file << ": " << e.what() << " (--timeout " << options.timeout << " s)\n";
+    return exit_bad_input;
   } catch (const IoError& e) {
     std::cerr << "olc_check: " << e.file << ": " << e.what() << "\n";
     return exit_io;

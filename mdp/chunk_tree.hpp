@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mdp/distributions.hpp"
+#include "mdp/run_control.hpp"
 
 namespace olc {
 
@@ -186,6 +187,7 @@ struct ChunkWalker {
   void walk(const std::vector<ComponentFrontier<S>>& frontier, ChunkLeaf<S>& leaf, Visit& visit) const {
     int k = static_cast<int>(leaf.actions.size());
     if (k == h) {
+      run_control().check();  // per supported chunk: the time limit and progress
       complete_leaf(frontier, leaf);
       visit(static_cast<const ChunkLeaf<S>&>(leaf));
       return;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mdp/run_control.hpp"
 #include "mdp/validate.hpp"
 #include "properties/bounds.hpp"
 #include "properties/data_dynamics.hpp"
@@ -170,6 +171,7 @@ struct Analysis {
 template <class S, class Stage>
 bool attempt(Analysis<S>& a, const char* quantity, Stage stage) {
   try {
+    run_control().begin(quantity);
     stage();
     return true;
   } catch (const UndefinedQuantity& e) {
@@ -185,8 +187,10 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   Analysis<S> a;
   a.instance = &instance;
   a.scale = reward_scale(mdp);
+  run_control().begin("the data's support");
   check_support_closed(mdp, instance.data, h);
   a.support = support_states(instance.data);
+  run_control().begin("chunk enumeration");
   if (options.chunks) a.supported_chunks = check_chunk_limit(mdp, instance.data, h, options.max_chunks);
   a.errors = error_model(instance, a.supported_chunks);
   // The chunk searches' node budget, saturating: 50 prefixes per supported chunk.
@@ -194,9 +198,11 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   attempt(a, "olc", [&] {
     a.olc = open_loop_consistency(mdp, instance.data, h, {options.chunks, options.max_chunks});
   });
+  run_control().begin("V*");
   a.optimal = optimal_values(mdp);
   attempt(a, "Vhat_ac", [&] { a.vhat_ac = behaviour_chunk_value(mdp, instance.data, h, &a.vhat_ac_error); });
   attempt(a, "V_ac", [&] { a.v_ac = cloned_chunk_policy_value(mdp, instance.data, h, max_nodes, "V_ac"); });
+  run_control().begin("D* and the data's dynamics");
   a.dynamics = data_dynamics(mdp, instance.data);
   a.data_star = resolve_data_star(instance, a.optimal);
   a.dynamics_star = data_dynamics(mdp, a.data_star.data);
@@ -213,6 +219,7 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   a.flagged = flagged_optimal_components(instance.data);
   if (!a.flagged.components.empty())
     a.flagged_optimal = collected_optimally(mdp, a.flagged, instance.segment_length(), a.optimal);
+  run_control().begin("determinism and delta_n");
   a.determinism = determinism(mdp);
   a.suboptimality = data_suboptimality(mdp, instance.data, n, a.optimal.V, a.optimal.Q);
   if (attempt(a, "Vhat+_n", [&] { a.nstep = nstep_fixed_point(mdp, instance.data, n); }))
@@ -246,6 +253,7 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
       for (const char* q : {"V+_ac", "V-bullet"}) a.not_evaluated.emplace(q, a.not_evaluated.at("Vhat+_ac"));
     }
     attempt(a, "V*_ac", [&] { a.v_star_ac = optimal_chunk_value(mdp, h, max_nodes); });
+    run_control().begin("theta_L");
     a.local_variability = local_variability(mdp, instance.data, h, a.optimal.V);
     attempt(a, "theta_G",
             [&] { a.global_variability = global_variability(mdp, instance.data, h, a.optimal.V, options.max_chunks); });
@@ -255,6 +263,7 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
         a.olc_open_loop = open_loop_consistency(mdp, a.open_loop_mix.open_loop, h, {true, options.max_chunks});
     });
   }
+  run_control().begin("theta_h (def:ss)");
   a.shortcuts = stochastic_shortcuts(mdp, h, a.optimal.V, true);
   return a;
 }

@@ -9,6 +9,7 @@
 
 #include "mdp/chunk_tree.hpp"
 #include "mdp/parallel.hpp"
+#include "mdp/run_control.hpp"
 
 namespace olc {
 
@@ -81,6 +82,7 @@ std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& da
   int largest_state = -1;
   const std::uint64_t saturated = std::numeric_limits<std::uint64_t>::max();
   for (int s : support_states(data)) {
+    run_control().check();
     std::uint64_t n = count_supported_chunks(mdp, data, s, h);
     total = n > saturated - total ? saturated : total + n;
     if (n > largest) largest = n, largest_state = s;
@@ -101,10 +103,12 @@ OlcResult<S> open_loop_consistency(const Mdp<S>& mdp, const DataDistribution<S>&
   OlcResult<S> result;
   if (options.strong) check_chunk_limit(mdp, data, h, options.max_chunks);
   const auto support = support_states(data);
+  run_control().set_total(support.size());  // progress: P° per start state
   auto per_state = parallel_map<S>(support.size(), [&](std::size_t i) {
     OlcAtState<S> at;
     std::tie(at.weak_eps, at.weak_step) = weak_olc_at(mdp, data, support[i], h);
     if (options.strong) strong_chunk_terms_at(mdp, data, support[i], h, at);
+    run_control().tick();
     return at;
   });
   for (std::size_t i = 0; i < support.size(); ++i) {

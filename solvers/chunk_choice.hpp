@@ -112,6 +112,7 @@ ChunkChoiceSolution<S> solve_chunk_choice(const Mdp<S>& mdp, int h, const std::v
     while (!stack.empty()) {
       Node node = std::move(stack.back());
       stack.pop_back();
+      if ((out.nodes & 1023) == 0) run_control().check();
       if (++out.nodes > max_nodes)
         throw ChunkLimitError(std::string(what) + ": the chunk search visited more than " + std::to_string(max_nodes) +
                               " prefixes; raise the limit (--max-chunks) or lower h");

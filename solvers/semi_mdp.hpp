@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "mdp/run_control.hpp"
 #include "mdp/scalar.hpp"
 
 namespace olc {
@@ -98,6 +99,7 @@ SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize) {
   SemiMdpSolution<S> solution;
   solution.choice.assign(static_cast<std::size_t>(n), 0);
   for (int iteration = 0;; ++iteration) {
+    run_control().tick();  // progress: one policy-iteration sweep
     solution.value = evaluate_choice(model, solution.choice);
     bool changed = false;
     for (int s = 0; s < n; ++s) {
@@ -132,6 +134,7 @@ inline SemiMdpSolution<double> value_iteration(const SemiMdp<double>& model, boo
   solution.choice.assign(static_cast<std::size_t>(n), 0);
   std::vector<double> next(static_cast<std::size_t>(n), 0.0);
   for (long iteration = 0;; ++iteration) {
+    if ((iteration & 255) == 0) run_control().tick(256);  // progress: value-iteration sweeps
     double change = 0;
     for (int s = 0; s < n; ++s) {
       const auto& options = model.options[static_cast<std::size_t>(s)];

@@ -62,39 +62,147 @@ std::string one_state(const std::string& gamma, const std::string& h, const std:
       "data": {"components": [{"weight": 1, "start": {"s": 1}, "policy": {"s": {"a": 1}}}]}})";
 }
 
+// olc-report/2 (docs/report-format.md): a point's exact text, and an
+// interval's ends, which must agree for a value with no free choice.
+std::string value_of(const nlohmann::json& point) { return point.at("value").get<std::string>(); }
+std::string point_of(const nlohmann::json& interval) {
+  EXPECT_EQ(interval.at("lo"), interval.at("hi")) << interval;
+  return value_of(interval.at("lo"));
+}
+
 }  // namespace
 
 TEST(OlcCheckJson, ForkReportsExactEps) {
   auto run = run_on_text(olc::test::fork_mdp(olc::test::fork_components), "--json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   auto report = nlohmann::json::parse(run.out);
-  EXPECT_EQ(report["weak_eps"], "1/2");
-  EXPECT_EQ(report["strong_eps"], "1/2");
-  EXPECT_EQ(report["per_state"]["A"]["weak_eps"], "1/2");
-  EXPECT_EQ(report["per_state"]["A"]["strong_eps"], "1/2");
+  EXPECT_EQ(report["format"], "olc-report/2");
+  EXPECT_EQ(value_of(report["weak_eps"]), "1/2");
+  EXPECT_EQ(report["weak_eps"]["decimal"], 0.5);
+  EXPECT_EQ(value_of(report["strong_eps"]), "1/2");
+  EXPECT_EQ(value_of(report["per_state"]["A"]["weak_eps"]), "1/2");
+  EXPECT_EQ(value_of(report["per_state"]["A"]["strong_eps"]), "1/2");
 }
 
-TEST(OlcCheckJson, DoubleModePrintsNumbers) {
+// The same shape in every scalar: a double's value is its 17-digit text.
+TEST(OlcCheckJson, DoubleModeKeepsTheShape) {
   auto run = run_on_text(olc::test::fork_mdp(olc::test::fork_components), "--json --scalar double");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   auto report = nlohmann::json::parse(run.out);
-  EXPECT_TRUE(report["weak_eps"].is_number());
-  EXPECT_DOUBLE_EQ(report["weak_eps"].get<double>(), 0.5);
+  EXPECT_EQ(value_of(report["weak_eps"]), "0.5");
+  EXPECT_DOUBLE_EQ(report["weak_eps"]["decimal"].get<double>(), 0.5);
+  EXPECT_TRUE(report["digits"].is_null());
+  auto mpfr = run_on_text(olc::test::fork_mdp(olc::test::fork_components), "--json --scalar mpfr");
+  ASSERT_EQ(mpfr.exit_code, 0) << mpfr.err;
+  auto mpfr_report = nlohmann::json::parse(mpfr.out);
+  EXPECT_EQ(mpfr_report["digits"], 50);
+  EXPECT_DOUBLE_EQ(mpfr_report["weak_eps"]["decimal"].get<double>(), 0.5);
 }
 
 TEST(OlcCheckText, ReadableReportNamesTheWitness) {
   auto run = run_on_text(olc::test::fork_mdp(olc::test::fork_components));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.out.find("weak   eps_h = 1/2 (0.5)   attained at s_t = A, h' = 1"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("weak   eps_h = 0.5   attained at s_t = A, h' = 1"), std::string::npos) << run.out;
+}
+
+// The verdict line comes first; values are decimals of --exact-digits
+// digits with a short p/q beside them. V*(A) = 225/76 on the fork
+// (segments example, by hand) = 2.96052631...
+TEST(OlcCheckText, VerdictFirstAndDecimals) {
+  const auto fork = olc::test::fork_mdp(olc::test::fork_components);
+  auto run = run_on_text(fork);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto first_line = run.out.substr(0, run.out.find('\n'));
+  const auto summary = nlohmann::json::parse(run_on_text(fork, "--json").out)["summary"];
+  EXPECT_EQ(first_line.substr(first_line.find(": ") + 2), summary["line"]) << first_line;
+  EXPECT_NE(first_line.find(std::to_string(summary["counts"]["holds"].get<int>()) + " hold"), std::string::npos);
+  EXPECT_NE(run.out.find("V* = 2.9605263 (225/76)"), std::string::npos) << run.out;
+  auto three = run_on_text(fork, "--exact-digits 3");
+  EXPECT_NE(three.out.find("V* = 2.96 (225/76)"), std::string::npos) << three.out;
+  // A long p/q is left out and its rounded decimal marked ~, unless --full.
+  const std::string gamma = "\"0.123456789123456789\"";
+  auto long_fraction = run_on_text(one_state(gamma, "1", "0"));
+  ASSERT_EQ(long_fraction.exit_code, 0) << long_fraction.err;
+  EXPECT_NE(long_fraction.out.find("gamma = ~0.12345679\n"), std::string::npos) << long_fraction.out;
+  auto full = run_on_text(one_state(gamma, "1", "0"), "--full");
+  EXPECT_NE(full.out.find("gamma = 0.12345679 (123456789123456789/1000000000000000000)\n"), std::string::npos)
+      << full.out;
+}
+
+// Ties of pi+_ac: from t (absorbing, reward 0) all 2^6 chunks of the uniform
+// data tie; from s the 2^5 that start with a (reward 1/2, then t).
+TEST(OlcCheckText, TiesAreCountedUnlessAsked) {
+  const std::string text = R"({"gamma": "1/2", "h": 6, "states": ["s", "t"], "actions": ["a", "b"],
+    "transitions": {"s": {"a": {"t": 1}, "b": {"t": 1}}, "t": {"a": {"t": 1}, "b": {"t": 1}}},
+    "rewards": {"s": {"a": "1/2"}},
+    "data": {"components": [{"weight": 1, "start": {"s": "1/2", "t": "1/2"},
+             "policy": {"s": {"a": "1/2", "b": "1/2"}, "t": {"a": "1/2", "b": "1/2"}}}]}})";
+  auto line_of = [](const std::string& out, const std::string& state) {
+    const auto at = out.find("  " + state + ":\n");
+    const auto pi = out.find("pi+_ac = ", at);
+    return out.substr(pi, out.find('\n', pi) - pi);
+  };
+  auto count = [](const std::string& line, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = line.find(what); at != std::string::npos; at = line.find(what, at + 1)) ++n;
+    return n;
+  };
+  auto run = run_on_text(text);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(line_of(run.out, "t").find("64 tied chunks, e.g. "), std::string::npos) << run.out;
+  EXPECT_NE(line_of(run.out, "s").find("32 tied chunks, e.g. (a, "), std::string::npos) << run.out;
+  EXPECT_EQ(count(line_of(run.out, "t"), " | "), 2u) << line_of(run.out, "t");  // three shown
+  auto all = run_on_text(text, "--all-ties");
+  EXPECT_EQ(count(line_of(all.out, "t"), " | "), 63u) << line_of(all.out, "t");
+  EXPECT_EQ(count(line_of(all.out, "s"), "(b"), 0u) << line_of(all.out, "s");
+  // The JSON lists every tie whatever the options.
+  auto json = run_on_text(text, "--json");
+  EXPECT_EQ(nlohmann::json::parse(json.out)["per_state"]["t"]["pi_plus_ac"].size(), 64u);
+}
+
+TEST(OlcCheckText, StatesSelectsAndChecksNames) {
+  const auto fork = olc::test::fork_mdp(olc::test::fork_components);
+  auto run = run_on_text(fork, "--states C,B");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out.find("  A:\n"), std::string::npos) << run.out;
+  const auto c = run.out.find("  C:\n"), b = run.out.find("  B:\n");
+  ASSERT_NE(c, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_LT(c, b);  // in the order asked
+  EXPECT_NE(run.out.find("(--states: 2 of 3)"), std::string::npos);
+  auto unknown = run_on_text(fork, "--states B,Q");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.out, "");
+  EXPECT_NE(unknown.err.find("--states: unknown state 'Q'"), std::string::npos) << unknown.err;
 }
 
 TEST(OlcCheckHelp, DocumentsEveryOption) {
   auto run = run_olc_check("--help");
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* option :
-       {"--scalar", "--digits", "--max-chunks", "--no-chunks", "--json", "--no-exact-recheck", "--max-input-bytes",
-        "--max-depth", "--max-number-digits", "--max-exponent", "--max-h", "--max-n", "--max-states", "--max-actions",
-        "--max-state-actions", "--max-transitions", "--max-data-entries"})
+  for (const char* option : {"--scalar",
+                             "--digits",
+                             "--max-chunks",
+                             "--no-chunks",
+                             "--json",
+                             "--no-exact-recheck",
+                             "--exact-digits",
+                             "--full",
+                             "--all-ties",
+                             "--states",
+                             "--progress",
+                             "--quiet",
+                             "--timeout",
+                             "--max-input-bytes",
+                             "--max-depth",
+                             "--max-number-digits",
+                             "--max-exponent",
+                             "--max-h",
+                             "--max-n",
+                             "--max-states",
+                             "--max-actions",
+                             "--max-state-actions",
+                             "--max-transitions",
+                             "--max-data-entries"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 
@@ -124,7 +232,7 @@ TEST(OlcCheckErrors, StandardInputLimitsAndWriteFailures) {
     return WEXITSTATUS(std::system(command.c_str()));
   };
   ASSERT_EQ(shell("--json -"), 0) << slurp(err);
-  EXPECT_EQ(nlohmann::json::parse(slurp(out))["weak_eps"], "1/2");
+  EXPECT_EQ(value_of(nlohmann::json::parse(slurp(out))["weak_eps"]), "1/2");
   EXPECT_EQ(shell("--max-input-bytes 100 -"), 2);
   EXPECT_NE(slurp(err).find("--max-input-bytes"), std::string::npos) << slurp(err);
   EXPECT_EQ(shell("--max-h 1 -"), 2);  // the fork has h = 2
@@ -214,8 +322,8 @@ TEST(OlcCheckNotEvaluated, OpenLoopExecutionHitsAnUnavailableAction) {
   EXPECT_NE(report["not_evaluated"]["olc"].get<std::string>().find("action 'b' is unavailable"), std::string::npos);
   EXPECT_TRUE(report["weak_eps"].is_null());
   EXPECT_EQ(report["theorems"]["thm:bcvbias"]["verdict"], "not_evaluated");
-  EXPECT_EQ(report["per_state"]["s"]["V_star"], "0");  // what does exist is computed
-  EXPECT_TRUE(report["per_state"]["s"].contains("Vhat_ac"));
+  EXPECT_EQ(value_of(report["per_state"]["s"]["V_star"]), "0");  // what does exist is computed
+  EXPECT_FALSE(report["per_state"]["s"]["Vhat_ac"].is_null());
 }
 
 TEST(OlcCheckErrors, ChunkLimitNamesTheOption) {
@@ -225,7 +333,7 @@ TEST(OlcCheckErrors, ChunkLimitNamesTheOption) {
   EXPECT_NE(run.err.find("--max-chunks 4"), std::string::npos) << run.err;
 }
 
-// Every bundled example: exit 0 and exact OLC values ("p/q" strings) in JSON.
+// Every bundled example: exit 0 and exact OLC values ("p/q" text) in JSON.
 TEST(OlcCheckExamples, EveryBundledExamplePrintsExactValues) {
   int seen = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(OLC_SOURCE_DIR) + "/examples")) {
@@ -235,8 +343,8 @@ TEST(OlcCheckExamples, EveryBundledExamplePrintsExactValues) {
     ASSERT_EQ(run.exit_code, 0) << entry.path() << "\n" << run.err;
     auto report = nlohmann::json::parse(run.out);
     for (const char* key : {"weak_eps", "strong_eps"}) {
-      ASSERT_TRUE(report[key].is_string()) << entry.path() << " " << key;
-      EXPECT_NE(report[key].get<std::string>().find_first_of("0123456789"), std::string::npos);
+      ASSERT_TRUE(report[key]["value"].is_string()) << entry.path() << " " << key;
+      EXPECT_TRUE(olc::parse_rational(value_of(report[key]))) << entry.path() << " " << key;
     }
     EXPECT_TRUE(report.contains("theorems")) << entry.path();
   }
@@ -247,11 +355,11 @@ TEST(OlcCheckExamples, SegmentsExampleMatchesTheHandComputedFork) {
   auto run = run_olc_check("--json " + std::string(OLC_SOURCE_DIR) + "/examples/segments.json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   auto report = nlohmann::json::parse(run.out);
-  EXPECT_EQ(report["weak_eps"], "1/2");
-  EXPECT_EQ(report["per_state"]["A"]["V_star"], "225/76");
-  EXPECT_EQ(report["per_state"]["A"]["Vhat_ac"], "45/19");
-  EXPECT_EQ(report["per_state"]["A"]["V_ac"], "225/152");
-  EXPECT_EQ(report["per_state"]["A"]["V_bullet"]["lo"], "0");  // B and C are uncovered
+  EXPECT_EQ(value_of(report["weak_eps"]), "1/2");
+  EXPECT_EQ(value_of(report["per_state"]["A"]["V_star"]), "225/76");
+  EXPECT_EQ(value_of(report["per_state"]["A"]["Vhat_ac"]), "45/19");
+  EXPECT_EQ(point_of(report["per_state"]["A"]["V_ac"]), "225/152");
+  EXPECT_EQ(value_of(report["per_state"]["A"]["V_bullet"]["lo"]), "0");  // B and C are uncovered
   EXPECT_EQ(report["uncovered_states"]["V_bullet"], (nlohmann::json{"B", "C"}));
 }
 
@@ -263,15 +371,16 @@ TEST(OlcCheckJson, DataPropertiesOfTheFork) {
   auto run = run_on_text(olc::test::fork_mdp(olc::test::fork_components), "--json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   auto report = nlohmann::json::parse(run.out);
-  EXPECT_EQ(report["eps_deterministic"], "1/2");
-  EXPECT_EQ(report["delta_n"], "9/80");
-  EXPECT_EQ(report["delta_tilde_n"], "9/80");
-  for (const char* key : {"theta_L", "theta_G", "shortcut_theta"}) EXPECT_TRUE(report.contains(key)) << key;
-  EXPECT_FALSE(report.contains("alpha_mix"));  // no component is flagged optimal or open_loop
+  EXPECT_EQ(value_of(report["eps_deterministic"]), "1/2");
+  EXPECT_EQ(value_of(report["delta_n"]), "9/80");
+  EXPECT_EQ(value_of(report["delta_tilde_n"]), "9/80");
+  for (const char* key : {"theta_L", "theta_G", "shortcut_theta"}) EXPECT_FALSE(report[key].is_null()) << key;
+  EXPECT_TRUE(report["alpha_mix"].is_null());  // no component is flagged optimal or open_loop
   for (const char* label : {"thm:bcvbias", "corollary:vb", "thm:suboptact", "thm:suboptdqc", "thm:compare",
                             "thm:optvar", "thm:ddyn-con", "thm:ssf-bound"}) {
     ASSERT_TRUE(report["theorems"].contains(label)) << label;
-    for (const char* field : {"hypotheses_hold", "bound", "actual", "holds"})
+    EXPECT_EQ(report["theorems"][label]["label"], label);
+    for (const char* field : {"hypotheses_hold", "checks", "holds"})
       EXPECT_TRUE(report["theorems"][label].contains(field)) << label << " " << field;
   }
 }
@@ -293,8 +402,8 @@ TEST(OlcCheckVerdicts, FloatingModesNeverExitThreeOnAnExactTie) {
     auto exact = run_on_text(text, "--json");
     ASSERT_EQ(exact.exit_code, 0) << exact.err;
     auto exact_row = nlohmann::json::parse(exact.out)["theorems"]["corollary:vb"];
-    ASSERT_EQ(exact_row["bound"], "0");
-    ASSERT_EQ(exact_row["actual"], "0");
+    ASSERT_EQ(value_of(exact_row["checks"][0]["bound"]), "0");
+    ASSERT_EQ(point_of(exact_row["checks"][0]["actual"]), "0");
     ASSERT_EQ(exact_row["verdict"], "holds");
     for (const char* scalar : {"mpfr", "double"}) {
       auto plain = run_on_text(text, std::string("--json --no-exact-recheck --scalar ") + scalar);
@@ -306,7 +415,7 @@ TEST(OlcCheckVerdicts, FloatingModesNeverExitThreeOnAnExactTie) {
       auto row = nlohmann::json::parse(rechecked.out)["theorems"]["corollary:vb"];
       EXPECT_EQ(row["verdict"], "holds") << gamma << " " << scalar;
       if (verdict == "undecided") {
-        EXPECT_TRUE(row.contains("recheck")) << gamma << " " << scalar;
+        EXPECT_FALSE(row["recheck"].is_null()) << gamma << " " << scalar;
       }
     }
   }
@@ -327,8 +436,8 @@ TEST(OlcCheckJson, DeltaNAtNEqualsOne) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   auto report = nlohmann::json::parse(run.out);
   EXPECT_EQ(report["n"], 1);
-  EXPECT_EQ(report["delta_n"], "-3/8");
-  EXPECT_EQ(report["delta_tilde_n"], "0");
+  EXPECT_EQ(value_of(report["delta_n"]), "-3/8");
+  EXPECT_EQ(value_of(report["delta_tilde_n"]), "0");
 }
 
 // D* need not be closed: the lottery construction with D* = pi* started at A
@@ -345,8 +454,8 @@ TEST(OlcCheckNotEvaluated, DStarNeedNotBeClosed) {
   auto report = nlohmann::json::parse(run.out);
   EXPECT_TRUE(report["not_evaluated"].empty()) << report["not_evaluated"];
   auto lottery = report["theorems"]["thm:lottery"];
-  EXPECT_EQ(lottery["witness_state"], "A");
-  EXPECT_EQ(lottery["actual"], olc::to_text(olc::bounds::lottery(gamma, c)));
+  EXPECT_EQ(lottery["checks"][0]["witness_state"], "A");
+  EXPECT_EQ(point_of(lottery["checks"][0]["actual"]), olc::to_text(olc::bounds::lottery(gamma, c)));
   for (const char* label : {"corollary:vb", "thm:suboptact", "thm:suboptdqc"})
     EXPECT_NE(report["theorems"][label]["verdict"], "not_evaluated") << label;
 }
@@ -358,8 +467,8 @@ TEST(OlcCheckNotEvaluated, TerminalStatesCloseTheData) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   auto report = nlohmann::json::parse(run.out);
   for (const char* s : {"H", "G"}) {
-    EXPECT_EQ(report["per_state"][s]["V_star"], "0") << s;
-    EXPECT_EQ(report["per_state"][s]["V_ac"], "0") << s;
+    EXPECT_EQ(value_of(report["per_state"][s]["V_star"]), "0") << s;
+    EXPECT_EQ(point_of(report["per_state"][s]["V_ac"]), "0") << s;
   }
   for (const auto& list : report["uncovered_states"])
     for (const auto& s : list) EXPECT_TRUE(s != "H" && s != "G") << s;

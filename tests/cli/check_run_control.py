@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""olc_check's --timeout and progress, end to end.
+
+timeout: an instance that takes far longer than a second (written here: a
+stochastic chain with chunk length 6 in exact arithmetic) with --timeout 1
+exits 2 within a few seconds, prints nothing on standard output and one line
+on standard error naming the stage that was running.
+progress: with standard error on a terminal (a pty), olc_check draws the
+stages on it and clears the line; standard output is the report alone;
+--quiet and a non-terminal standard error draw nothing."""
+import argparse
+import json
+import os
+import pathlib
+import pty
+import select
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def slow_instance(states=40, h=6):
+    """A chain whose every action may slip, with odd probabilities: exact
+    arithmetic on 40 start states x 2^6 supported chunks takes minutes."""
+    names = [f"s{i}" for i in range(states)]
+    transitions, rewards, policy = {}, {}, {}
+    for i, s in enumerate(names):
+        right, left = names[(i + 1) % states], names[(i - 1) % states]
+        transitions[s] = {"r": {right: f"{i + 2}/{2 * i + 7}", s: f"{i + 5}/{2 * i + 7}"},
+                          "l": {left: f"{i + 3}/{2 * i + 11}", s: f"{i + 8}/{2 * i + 11}"}}
+        rewards[s] = {"r": f"1/{i + 2}", "l": f"1/{i + 3}"}
+        policy[s] = {"r": f"{i + 1}/{2 * i + 3}", "l": f"{i + 2}/{2 * i + 3}"}
+    start = {s: f"1/{states}" for s in names}
+    return {"gamma": "9/10", "h": h, "states": names, "actions": ["r", "l"], "transitions": transitions,
+            "rewards": rewards, "data": {"components": [{"weight": 1, "start": start, "policy": policy}]}}
+
+
+def check_timeout(olc_check, directory):
+    path = directory / "slow.json"
+    path.write_text(json.dumps(slow_instance()))
+    began = time.monotonic()
+    run = subprocess.run([olc_check, "--timeout", "1", str(path)], capture_output=True, text=True)
+    elapsed = time.monotonic() - began
+    failures = []
+    if run.returncode != 2:
+        failures.append(f"timeout: exit {run.returncode}, not 2 (stderr: {run.stderr.strip()[:300]})")
+    if run.stdout:
+        failures.append(f"timeout: printed {len(run.stdout)} characters on standard output")
+    lines = run.stderr.splitlines()
+    if len(lines) != 1 or "time limit reached while computing " not in lines[0] or "--timeout 1" not in lines[0]:
+        failures.append(f"timeout: standard error is not one line naming the stage: {run.stderr!r}")
+    else:
+        stage = lines[0].split("while computing ", 1)[1].split(" (--timeout")[0]
+        if not stage:
+            failures.append(f"timeout: no stage named: {lines[0]}")
+    # The deadline is checked per supported chunk and per start state: well within seconds.
+    if elapsed > 10:
+        failures.append(f"timeout: took {elapsed:.1f} s to stop")
+    print(f"timeout: exit {run.returncode} after {elapsed:.2f} s: {run.stderr.strip()}")
+    # Without --timeout the same instance is not done within 3 s (so the test above did time out a long run).
+    try:
+        subprocess.run([olc_check, "--quiet", str(path)], capture_output=True, timeout=3)
+        failures.append("timeout: the slow instance finished within 3 s; make it slower")
+    except subprocess.TimeoutExpired:
+        pass
+    return failures
+
+
+def run_on_pty(command):
+    """Runs command with standard error on a pty; returns (exit, stdout, what the terminal got)."""
+    master, slave = pty.openpty()
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=slave, stdin=subprocess.DEVNULL)
+    os.close(slave)
+    terminal = b""
+    while True:
+        ready, _, _ = select.select([master], [], [], 0.1)
+        if ready:
+            try:
+                chunk = os.read(master, 65536)
+            except OSError:  # the child closed the pty
+                break
+            if not chunk:
+                break
+            terminal += chunk
+        elif process.poll() is not None:
+            break
+    stdout = process.stdout.read()
+    process.wait()
+    os.close(master)
+    return process.returncode, stdout.decode(), terminal.decode(errors="replace")
+
+
+def check_progress(olc_check, example):
+    failures = []
+    code, out, terminal = run_on_pty([olc_check, "--json", str(example)])
+    if code != 0:
+        failures.append(f"progress: exit {code}")
+    try:
+        json.loads(out)
+    except ValueError:
+        failures.append(f"progress: standard output is not the JSON report alone: {out[:200]!r}")
+    # Stages of compute_facts (properties/facts.hpp), drawn on the terminal.
+    for stage in ("olc_check: V*", "olc_check: olc", "olc_check: V_ac", "olc_check: Vhat+_ac"):
+        if stage not in terminal:
+            failures.append(f"progress: {stage!r} never drawn on the terminal: {terminal[:300]!r}")
+    # The line is cleared before the report: the terminal's last text is blank.
+    if terminal and terminal.rsplit("\r", 2)[-2].strip():
+        failures.append(f"progress: the progress line is not cleared: {terminal[-200:]!r}")
+    code, out, terminal = run_on_pty([olc_check, "--json", "--quiet", str(example)])
+    if code != 0 or terminal:
+        failures.append(f"progress: --quiet drew {terminal[:200]!r} (exit {code})")
+    piped = subprocess.run([olc_check, "--json", str(example)], capture_output=True, text=True)
+    if piped.returncode != 0 or piped.stderr:
+        failures.append(f"progress: standard error not a terminal, yet got {piped.stderr[:200]!r}")
+    forced = subprocess.run([olc_check, "--json", "--progress", "always", str(example)], capture_output=True,
+                            text=True)
+    if "olc_check: V*" not in forced.stderr:
+        failures.append(f"progress: --progress always drew nothing: {forced.stderr[:200]!r}")
+    return failures
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--olc-check", required=True)
+    parser.add_argument("--example", required=True, help="a bundled example (quick)")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as directory:
+        failures = check_timeout(args.olc_check, pathlib.Path(directory))
+    failures += check_progress(args.olc_check, args.example)
+    for line in failures:
+        print(line)
+    print(f"check_run_control: {len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
