@@ -45,11 +45,11 @@ target_link_libraries(olc_kernel PUBLIC Eigen3::Eigen Boost::headers nlohmann_js
 set_target_properties(olc_kernel PROPERTIES EXPORT_NAME kernel)
 
 add_executable(olc_check cli/olc_check.cpp)
-target_link_libraries(olc_check PRIVATE olc_kernel CLI11::CLI11)
+target_link_libraries(olc_check PRIVATE olc_importers CLI11::CLI11)
 
 # Importers (docs/importers.md): a library any tool can link, and olc_import.
 add_library(olc_importers mdp/import_common.cpp mdp/import_gymnasium.cpp mdp/import_mdptoolbox.cpp
-                          mdp/import_prism.cpp mdp/import_behaviour.cpp)
+                          mdp/import_prism.cpp mdp/import_behaviour.cpp mdp/import_instance.cpp)
 target_link_libraries(olc_importers PUBLIC olc_kernel)
 set_target_properties(olc_importers PROPERTIES EXPORT_NAME importers)
 add_executable(olc_import cli/olc_import.cpp)

@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "cli/progress.hpp"
+#include "mdp/import_common.hpp"
+#include "mdp/import_instance.hpp"
 #include "mdp/json_io.hpp"
 #include "mdp/out_of_memory.hpp"
 #include "mdp/representable.hpp"
@@ -39,9 +41,11 @@ struct Options {
   bool full = false;
   bool all_ties = false;
   std::vector<std::string> states;
-  std::string progress = "auto";  // auto (a terminal), always, never
-  double timeout = 0;             // seconds; 0: none
-  ReadOptions limits;             // the reader's limits (--max-input-bytes, ...)
+  std::string progress = "auto";   // auto (a terminal), always, never
+  double timeout = 0;              // seconds; 0: none
+  std::vector<std::string> files;  // the positional arguments: one instance, or --from's files
+  ImportRequest import;            // --from FORMAT and the importers' options
+  ReadOptions limits;              // the reader's limits (--max-input-bytes, ...)
 };
 
 constexpr int exit_io = 1;
@@ -594,15 +598,39 @@ int main(int argc, char** argv) {
       "olc_check: exact analysis of a tabular MDP and its offline data against the theory of action-chunking "
       "Q-learning (\"Decoupled Q-Chunking\"): open-loop consistency, every value the theory speaks of, and each "
       "theorem's bound beside what the instance shows.\n"
-      "Exit codes: 0 success; 1 a file could not be read or the report written; 2 bad input or a limit exceeded (--max-*, --timeout) "
+      "Exit codes: 0 success; 1 a file could not be read or the report written; 2 bad input or a limit exceeded "
+      "(--max-*, --timeout) "
       "(nothing else printed); 3 a result's computed "
       "hypotheses hold and its bound is certainly VIOLATED, beyond the certified error bound in the floating modes "
       "(a counterexample to the paper; never for a row undecided within rounding)."};
   app.set_version_flag("--version", "olc_check " OLC_VERSION_STRING);
   Options options;
-  app.add_option("file", options.file,
-                 "instance in the olc-mdp/1 JSON format (docs/input-format.md); - reads standard input")
+  app.add_option("file", options.files,
+                 "instance in the olc-mdp/1 JSON format (docs/input-format.md); - reads standard input. With "
+                 "--from: the model's files (docs/importers.md)")
       ->required();
+  // The importers' options, as olc_import takes them (docs/importers.md).
+  auto* from = app.add_option("--from", options.import.format,
+                              "read the model in another format instead: gymnasium (env.P as JSON), mdptoolbox "
+                              "(JSON, or one CSV per action with --rewards) or prism (.tra and any of .sta, .lab, "
+                              ".srew, .trew), converted exactly as olc_import does")
+                   ->check(CLI::IsMember({"gymnasium", "mdptoolbox", "prism"}));
+  std::vector<CLI::Option*> import_options{
+      app.add_option("--gamma", options.import.gamma, "--from: the discount in [0, 1), read exactly (required)"),
+      app.add_option("--h", options.import.h, "--from: the critic chunk length h (default 1)")
+          ->check(CLI::Range(1, 1000000)),
+      app.add_option("--n", options.import.n, "--from: the n-step length n (default: h)")
+          ->check(CLI::Range(1, 1000000)),
+      app.add_option("--behaviour", options.import.behaviour,
+                     "--from: the behaviour policy table as JSON (default: the uniform policy)"),
+      app.add_option("--episodes", options.import.episodes, "--from: recorded episodes as JSON"),
+      app.add_option("--init", options.import.init, "--from: initial states, names or indices, comma-separated")
+          ->delimiter(','),
+      app.add_option("--rewards", options.import.rewards, "--from mdptoolbox with CSV: the reward file(s)"),
+      app.add_option("--snap", options.import.snap,
+                     "--from: largest change that may make a printed probability exact (default 1e-12; 0: off)")};
+  for (auto* option : import_options) option->needs(from);
+  import_options[3]->excludes(import_options[4]);
   app.add_option("--scalar", options.scalar,
                  "arithmetic: exact (rationals on GMP; decimals in the input are read exactly), mpfr (MPFR floats "
                  "of --digits decimal digits) or double (values to a certified error bound, inputs' sums checked "
@@ -677,6 +705,13 @@ int main(int argc, char** argv) {
     int code = app.exit(e);
     return code == 0 ? 0 : exit_bad_input;
   }
+  if (options.import.format.empty() && options.files.size() != 1) {
+    std::cerr << "olc_check: give one instance file (several files only with --from)\n";
+    return exit_bad_input;
+  }
+  options.file = options.files[0];
+  for (std::size_t i = 1; i < options.files.size(); ++i) options.file += ", " + options.files[i];
+  options.import.files = options.files;
   throw_bad_alloc_from_gmp();
   if (options.timeout > 0)
     run_control().set_deadline(RunControl::Clock::now() + std::chrono::duration_cast<RunControl::Clock::duration>(
@@ -691,7 +726,10 @@ int main(int argc, char** argv) {
     } clear_progress;
     // "-" reads standard input (once: both readings below parse the same text).
     std::optional<std::string> text;
-    if (options.file == "-") {
+    if (!options.import.format.empty()) {
+      run_control().begin("importing the model");
+      text = write_instance_json(import_instance(options.import));  // then read as any instance
+    } else if (options.file == "-") {
       std::string all;
       char buffer[1 << 16];
       while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
@@ -734,7 +772,15 @@ int main(int argc, char** argv) {
     std::cerr << "olc_check: " << e.file << ": " << e.what() << "\n";
     return exit_io;
   } catch (const InputError& e) {
-    std::cerr << "olc_check: " << options.file << ": " << e.path << ": " << e.what() << "\n";
+    // An importer's message names its file and line (or the option) itself.
+    bool named = !options.import.format.empty() && (e.path.rfind("--", 0) == 0 || e.path == options.import.format);
+    for (const auto& file : options.files)
+      named = named || (!options.import.format.empty() && e.path.rfind(display_name(file), 0) == 0);
+    if (named)
+      std::cerr << "olc_check: " << e.path << ": " << e.what() << "\n";
+    else
+      std::cerr << "olc_check: " << options.file << (options.import.format.empty() ? "" : " (imported)") << ": "
+                << e.path << ": " << e.what() << "\n";
     return exit_bad_input;
   } catch (const ChunkLimitError& e) {
     std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -192,6 +193,13 @@ TEST(OlcCheckHelp, DocumentsEveryOption) {
                              "--progress",
                              "--quiet",
                              "--timeout",
+                             "--from",
+                             "--gamma",
+                             "--behaviour",
+                             "--episodes",
+                             "--init",
+                             "--rewards",
+                             "--snap",
                              "--max-input-bytes",
                              "--max-depth",
                              "--max-number-digits",
@@ -504,4 +512,61 @@ TEST(OlcCheckErrors, ValuesADoubleCannotHold) {
   EXPECT_EQ(under.exit_code, 2);
   EXPECT_NE(under.err.find("transitions.s.a.s: the value is non-zero but underflows to 0"), std::string::npos)
       << under.err;
+}
+
+// --from reads the importers' formats directly (docs/importers.md), on the
+// importers' hand-written fixtures. V* by hand, gamma = 1/2:
+// gym_terminal (2 terminal): V*(2) = 0, V*(1) = max(2, V*(0)/2) = 2,
+//   V*(0) = max(V*(1)/2, 1/2 + V*(0)/2) = 1;
+// mdptoolbox_terminal (2 absorbing): V2 = 0, V1 = max(3, -1 + (V0 + V1)/4) = 3,
+//   V0 = max(V1/2, 1 + V0/2) = 2;
+// prism_terminal (.srew r(0, .) = 1, r(1, go) = 6): V2 = 0, V1 = 6,
+//   V0 = max(1 + (6 + 0)/4, 1 + V0/2) = 5/2.
+TEST(OlcCheckFrom, ImportFormatsAreAnalysedDirectly) {
+  const std::string fixtures = std::string(OLC_SOURCE_DIR) + "/tests/import/fixtures/";
+  struct Case {
+    std::string args;
+    std::vector<std::string> values;  // V* of states "0", "1", "2"
+  };
+  for (const Case& c :
+       std::vector<Case>{{"--from gymnasium " + fixtures + "gym_terminal.json", {"1", "2", "0"}},
+                         {"--from mdptoolbox " + fixtures + "mdptoolbox_terminal.json", {"2", "3", "0"}},
+                         {"--from prism " + fixtures + "prism_terminal.tra " + fixtures + "prism_terminal.lab " +
+                              fixtures + "prism_terminal.srew",
+                          {"5/2", "6", "0"}}}) {
+    auto run = run_olc_check("--json --gamma 1/2 " + c.args);
+    ASSERT_EQ(run.exit_code, 0) << c.args << "\n" << run.err;
+    auto report = nlohmann::json::parse(run.out);
+    EXPECT_EQ(value_of(report["gamma"]), "1/2");
+    for (std::size_t s = 0; s < c.values.size(); ++s)
+      EXPECT_EQ(value_of(report["per_state"][std::to_string(s)]["V_star"]), c.values[s]) << c.args << " " << s;
+  }
+  // The behaviour options: a policy table, recorded episodes, h.
+  for (const char* data : {"--behaviour gym_terminal_policy.json", "--episodes gym_terminal_episodes.json"}) {
+    std::string option(data);
+    const auto space = option.find(' ');
+    auto run = run_olc_check("--json --gamma 1/2 --h 2 --from gymnasium " + option.substr(0, space + 1) + fixtures +
+                             option.substr(space + 1) + " " + fixtures + "gym_terminal.json");
+    ASSERT_EQ(run.exit_code, 0) << data << "\n" << run.err;
+    EXPECT_EQ(nlohmann::json::parse(run.out)["h"], 2) << data;
+  }
+}
+
+TEST(OlcCheckFrom, BadImportsAreOneLineExitTwo) {
+  const std::string fixtures = std::string(OLC_SOURCE_DIR) + "/tests/import/fixtures/";
+  auto no_gamma = run_olc_check("--from gymnasium " + fixtures + "gym_terminal.json");
+  EXPECT_EQ(no_gamma.exit_code, 2);
+  EXPECT_EQ(no_gamma.out, "");
+  EXPECT_NE(no_gamma.err.find("--gamma: is required"), std::string::npos) << no_gamma.err;
+  EXPECT_EQ(run_olc_check("--gamma 1/2 " + fixtures + "gym_terminal.json").exit_code, 2);  // --gamma needs --from
+  auto two = run_olc_check(fixtures + "gym_terminal.json " + fixtures + "gym_rewards.json");
+  EXPECT_EQ(two.exit_code, 2);
+  EXPECT_NE(two.err.find("several files only with --from"), std::string::npos) << two.err;
+  // A negative probability in a table: the importer's message names the file.
+  auto bad =
+      run_on_text(R"({"0": {"0": [[-1.0, 0, 0.0, false], [2.0, 0, 0.0, false]]}})", "--from gymnasium --gamma 1/2");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.out, "");
+  EXPECT_NE(bad.err.find("olc_check_input_"), std::string::npos) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
 }
