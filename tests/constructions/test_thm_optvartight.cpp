@@ -152,7 +152,6 @@ TEST(ThmOptvarTight, BundledExampleMatches) {
   p.sigma = Rational(1, 64);
   const std::string rebuilt = write_instance_json(constructions::thm_optvartight(p));
   const std::string path = std::string(OLC_SOURCE_DIR) + "/examples/thm_optvartight.json";
-  if (std::getenv("OLC_WRITE_EXAMPLES")) std::ofstream(path) << rebuilt;
   std::ifstream in(path);
   ASSERT_TRUE(in) << path;
   std::stringstream text;

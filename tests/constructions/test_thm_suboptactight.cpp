@@ -378,7 +378,6 @@ Instance<R> bundled_instance() {
 TEST(SuboptactTight, BundledExampleIsTheConstruction) {
   const std::string path = std::string(OLC_SOURCE_DIR) + "/examples/thm_suboptactight.json";
   const std::string expected = write_instance_json(bundled_instance());
-  if (std::getenv("OLC_WRITE_EXAMPLES")) std::ofstream(path) << expected;
   std::ifstream in(path);
   ASSERT_TRUE(in) << path;
   std::stringstream text;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -91,20 +92,21 @@ bool pair_support_contains(const Mdp<S>& mdp, const DataDistribution<S>& data, c
 }
 
 // examples/<name>.json must be write_instance_json(instance) (so the bundled
-// example cannot drift from its construction). With OLC_WRITE_EXAMPLES set in
-// the environment the file is (re)written instead. Returns the file's text.
+// example cannot drift from its construction). A test never writes it: on a
+// difference the construction's text goes to the temporary directory, for a
+// person to compare and copy. Returns the file's text.
 inline std::string check_bundled_example(const std::string& name, const Instance<Rational>& instance) {
   const std::string path = std::string(OLC_SOURCE_DIR) + "/examples/" + name + ".json";
   const std::string expected = write_instance_json(instance);
-  if (std::getenv("OLC_WRITE_EXAMPLES")) {
-    std::ofstream(path) << expected;
-    return expected;
-  }
   std::ifstream in(path);
-  EXPECT_TRUE(in) << path << " is missing (run with OLC_WRITE_EXAMPLES=1 to write it)";
   std::stringstream text;
   text << in.rdbuf();
-  EXPECT_EQ(text.str(), expected) << path << " differs from its construction";
+  if (!in || text.str() != expected) {
+    const auto rebuilt = std::filesystem::temp_directory_path() / (name + ".rebuilt.json");
+    std::ofstream(rebuilt) << expected;
+    ADD_FAILURE() << path << " is missing or differs from its construction; the construction's text is in "
+                  << rebuilt.string() << " (diff it, then copy it by hand)";
+  }
   return text.str();
 }
 
