@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <charconv>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -15,7 +16,9 @@
 #include <iostream>
 #include <limits>
 #include <new>
+#include <sstream>
 
+#include "cli/progress.hpp"
 #include "mdp/json_io.hpp"
 #include "mdp/out_of_memory.hpp"
 #include "mdp/text.hpp"
@@ -124,6 +127,7 @@ struct Options {
   std::string out_dir = "reports/sweeps";
   bool list = false;
   bool quiet = false;
+  double timeout = 0;  // seconds; 0: none
 };
 
 Plan make_plan(const Sweep& sweep, const Options& o) {
@@ -197,10 +201,22 @@ std::string plan_text(const Sweep& sweep, const Plan& plan, const Summary& summa
   return std::to_string(summary.rows) + " grid points: " + grid;
 }
 
+// Rows of the running sweep done so far (for --timeout's message).
+int rows_done = 0;
+
+// After each row: the count, the time limit, and the progress line when
+// standard error is a terminal.
 std::function<void(int, int)> progress_for(const std::string& label, bool quiet) {
-  if (quiet || !isatty(STDERR_FILENO)) return {};
-  return [label](int done, int total) {
-    std::cerr << "\r" << label << ": " << done << "/" << total << " rows" << (done == total ? "\n" : "") << std::flush;
+  rows_done = 0;
+  auto line = quiet || !isatty(STDERR_FILENO) ? nullptr : std::make_shared<cli::ProgressLine>();
+  return [label, line](int done, int total) {
+    rows_done = done;
+    if (line) {
+      line->draw(label + ": " + std::to_string(done) + "/" + std::to_string(total) + " rows");
+      if (done == total) std::cerr << "\n";
+    }
+    // Between rows the stage is the next row; within one, the kernel's stages.
+    if (done < total) run_control().begin(label + " row " + std::to_string(done + 1) + " of " + std::to_string(total));
   };
 }
 
@@ -386,7 +402,7 @@ int main(int argc, char** argv) {
       "Exact arithmetic; CSV columns: the parameters (or seed and instance size), the hypothesis constants,\n"
       "bound, actual, ratio (p/q, each with a _decimal column), in_scope, holds, note.\n"
       "Exit status: 0 every row agrees with the statement; 1 a file, a write or gnuplot failed; 2 bad options,\n"
-      "a limit exceeded (--max-rows) or out of memory;\n"
+      "a limit exceeded (--max-rows, --timeout) or out of memory;\n"
       "3 some row violates the statement or failed to compute; 130 interrupted (the CSV holds the rows done).\n"
       "Examples:\n"
       "  olc_sweep --list\n"
@@ -415,6 +431,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out_dir, "--all: the output directory (default: reports/sweeps)");
   app.add_flag("--list", o.list, "list the results with a sweep, their parameters and defaults");
   app.add_flag("-q,--quiet", o.quiet, "no progress on standard error (shown only when it is a terminal)");
+  app.add_option("--timeout", o.timeout,
+                 "stop after SECONDS (exit 2, one line naming the stage that was running; the CSV holds the rows done)")
+      ->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -427,6 +446,9 @@ int main(int argc, char** argv) {
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
+  if (o.timeout > 0)
+    run_control().set_deadline(RunControl::Clock::now() + std::chrono::duration_cast<RunControl::Clock::duration>(
+                                                              std::chrono::duration<double>(o.timeout)));
   // Every failure ends here as one line: 2 bad options or a limit, 1 I/O.
   auto fail = [](int code, const std::string& message) {
     std::cerr << "olc_sweep: " << shortened(message, 2000) << "\n";
@@ -438,6 +460,11 @@ int main(int argc, char** argv) {
     if (!std::cout)
       throw IoError("standard output", std::string("cannot write standard output: ") + std::strerror(errno));
     return status;
+  } catch (const TimeoutError& e) {
+    std::ostringstream seconds;
+    seconds << o.timeout;
+    return fail(exit_bad_usage, std::string(e.what()) + " (--timeout " + seconds.str() + " s), after " +
+                                    std::to_string(rows_done) + " rows of the sweep");
   } catch (const IoError& e) {
     return fail(exit_failure, e.what());
   } catch (const Usage& e) {

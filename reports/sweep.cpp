@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "mdp/run_control.hpp"
+
 namespace olc::reports {
 
 const std::vector<Sweep>& registry() {
@@ -289,6 +291,8 @@ Summary run_sweep(const Sweep& sweep, const Plan& plan, const std::function<void
                            ? sweep.evaluate(points[static_cast<std::size_t>(i)])
                            : sweep.evaluate_random(seeds[static_cast<std::size_t>(i)], options);
       for (auto& [name, value] : computed) cells[name] = std::move(value);
+    } catch (const TimeoutError&) {
+      throw;  // --timeout stops the sweep; it is not this row's failure
     } catch (const std::exception& e) {
       cells["note"] = std::string("error: ") + e.what();
       cells.erase("bound");

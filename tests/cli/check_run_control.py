@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""olc_check's --timeout and progress, end to end.
+"""olc_check's and olc_sweep's --timeout, and olc_check's progress, end to end.
 
 timeout: an instance that takes far longer than a second (written here: a
 stochastic chain with chunk length 6 in exact arithmetic) with --timeout 1
@@ -9,6 +9,8 @@ progress: with standard error on a terminal (a pty), olc_check draws the
 stages on it and clears the line; standard output is the report alone;
 --quiet and a non-terminal standard error draw nothing."""
 import argparse
+import csv as csv_module
+import io
 import json
 import os
 import pathlib
@@ -64,6 +66,29 @@ def check_timeout(olc_check, directory):
         failures.append("timeout: the slow instance finished within 3 s; make it slower")
     except subprocess.TimeoutExpired:
         pass
+    return failures
+
+
+def check_sweep_timeout(olc_sweep, directory):
+    """olc_sweep --timeout 1 on a sweep of far more than a second: exit 2 and
+    one line naming the stage; the CSV holds whole rows only."""
+    csv = directory / "sweep.csv"
+    began = time.monotonic()
+    run = subprocess.run([olc_sweep, "thm:suboptact", "--random", "100000", "--timeout", "1", "-q", "-o", str(csv)],
+                         capture_output=True, text=True)
+    elapsed = time.monotonic() - began
+    failures = []
+    lines = run.stderr.splitlines()
+    if run.returncode != 2:
+        failures.append(f"sweep timeout: exit {run.returncode}, not 2 ({run.stderr.strip()[:300]})")
+    if len(lines) != 1 or "time limit reached while computing " not in lines[0] or "rows of the sweep" not in lines[0]:
+        failures.append(f"sweep timeout: standard error is not one line naming the stage: {run.stderr!r}")
+    if elapsed > 10:
+        failures.append(f"sweep timeout: took {elapsed:.1f} s to stop")
+    rows = list(csv_module.reader(io.StringIO(csv.read_text()))) if csv.exists() else []
+    if not rows or any(len(row) != len(rows[0]) for row in rows):
+        failures.append("sweep timeout: the CSV does not hold whole rows")
+    print(f"sweep timeout: exit {run.returncode} after {elapsed:.2f} s, {max(len(rows) - 1, 0)} rows: {run.stderr.strip()}")
     return failures
 
 
@@ -123,10 +148,12 @@ def check_progress(olc_check, example):
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--olc-check", required=True)
+    parser.add_argument("--olc-sweep", required=True)
     parser.add_argument("--example", required=True, help="a bundled example (quick)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as directory:
         failures = check_timeout(args.olc_check, pathlib.Path(directory))
+        failures += check_sweep_timeout(args.olc_sweep, pathlib.Path(directory))
     failures += check_progress(args.olc_check, args.example)
     for line in failures:
         print(line)

@@ -14,7 +14,8 @@ if(Python3_Interpreter_FOUND)
                    --expected ${CMAKE_CURRENT_SOURCE_DIR}/cli/expected)
   add_test(NAME cli.run_control
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_run_control.py
-                   --olc-check $<TARGET_FILE:olc_check> --example ${PROJECT_SOURCE_DIR}/examples/segments.json)
+                   --olc-check $<TARGET_FILE:olc_check> --olc-sweep $<TARGET_FILE:olc_sweep>
+                   --example ${PROJECT_SOURCE_DIR}/examples/segments.json)
 else()
   foreach(test ${olc_report_tests})
     add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} -E echo "python3 (with python3-jsonschema) is needed")
