@@ -2,7 +2,7 @@
 """olc_check's and olc_sweep's --timeout, and olc_check's progress, end to end.
 
 timeout: an instance that takes far longer than a second (written here: a
-stochastic chain with chunk length 6 in exact arithmetic) with --timeout 1
+stochastic chain with chunk length 7 in exact arithmetic) with --timeout 1
 exits 2 within a few seconds, prints nothing on standard output and one line
 on standard error naming the stage that was running.
 progress: with standard error on a terminal (a pty), olc_check draws the
@@ -22,9 +22,10 @@ import tempfile
 import time
 
 
-def slow_instance(states=40, h=6):
+def slow_instance(states=60, h=7):
     """A chain whose every action may slip, with odd probabilities: exact
-    arithmetic on 40 start states x 2^6 supported chunks takes minutes."""
+    arithmetic on 60 start states x 2^7 supported chunks takes about a minute here
+    (24 s at 40 x 2^6 on two loaded cores), far more than the 1 s limit."""
     names = [f"s{i}" for i in range(states)]
     transitions, rewards, policy = {}, {}, {}
     for i, s in enumerate(names):
