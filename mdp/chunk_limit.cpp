@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mdp/distributions.hpp"
+#include "mdp/run_control.hpp"
 
 namespace olc {
 
@@ -15,6 +16,7 @@ std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& da
   int largest_state = -1;
   const std::uint64_t saturated = std::numeric_limits<std::uint64_t>::max();
   for (int s : support_states(data)) {
+    run_control().check();
     std::uint64_t n = count_supported_chunks(mdp, data, s, h);
     total = n > saturated - total ? saturated : total + n;
     if (n > largest) largest = n, largest_state = s;

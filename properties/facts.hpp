@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mdp/limits.hpp"
+#include "mdp/run_control.hpp"
 #include "mdp/validate.hpp"
 #include "properties/bounds.hpp"
 #include "properties/data_dynamics.hpp"
@@ -125,6 +126,7 @@ struct Analysis {
 template <class S, class Stage>
 bool attempt(Analysis<S>& a, const char* quantity, Stage stage) {
   try {
+    run_control().begin(quantity);
     stage();
     return true;
   } catch (const UndefinedQuantity& e) {

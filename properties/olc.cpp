@@ -44,10 +44,12 @@ OlcResult<S> open_loop_consistency(const Mdp<S>& mdp, const DataDistribution<S>&
   OlcResult<S> result;
   if (options.strong) check_chunk_limit(mdp, data, h, options.max_chunks);
   const auto support = support_states(data);
+  run_control().set_total(support.size());  // progress: P° per start state
   auto per_state = parallel_map<S>(support.size(), [&](std::size_t i) {
     OlcAtState<S> at;
     std::tie(at.weak_eps, at.weak_step) = weak_olc_at(mdp, data, support[i], h);
     if (options.strong) strong_chunk_terms_at(mdp, data, support[i], h, at);
+    run_control().tick();
     return at;
   });
   for (std::size_t i = 0; i < support.size(); ++i) {

@@ -11,6 +11,7 @@
 #include "mdp/chunk_tree.hpp"
 #include "mdp/limits.hpp"
 #include "mdp/parallel.hpp"
+#include "mdp/run_control.hpp"
 
 namespace olc {
 

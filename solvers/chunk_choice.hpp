@@ -22,6 +22,7 @@
 
 #include "mdp/mdp.hpp"
 #include "mdp/validate.hpp"
+#include "mdp/run_control.hpp"
 #include "solvers/semi_mdp.hpp"
 
 namespace olc {

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "mdp/run_control.hpp"
 #include "mdp/scalar.hpp"
 
 namespace olc {
