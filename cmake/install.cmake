@@ -1,4 +1,4 @@
-# `cmake --install build [--prefix DIR]`: olc_check, olc_sweep and olc_import,
+# `cmake --install build [--prefix DIR]`: olc_check, olc_sweep, olc_import and olc_search,
 # the libraries olc_kernel, olc_reports and olc_importers with their headers,
 # and the CMake package: find_package(olc) gives olc::kernel (and
 # olc::reports, olc::importers).
@@ -10,7 +10,7 @@ set(OLC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/olc CACHE STRING
 # "mdp/scalar.hpp", ...), so include/olc is the include directory of olc::kernel.
 set(OLC_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/olc)
 
-install(TARGETS olc_check olc_sweep olc_import RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS olc_check olc_sweep olc_import olc_search RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS olc_kernel olc_reports olc_importers
         EXPORT olcTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
