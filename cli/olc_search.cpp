@@ -228,6 +228,7 @@ int main(int argc, char** argv) {
     out["evaluations"] = result.evaluations;
     out["in_scope"] = result.in_scope;
     out["exact_evaluations"] = result.exact_evaluations;
+    out["exact_rechecks"] = result.exact_rechecks;
     out["interrupted"] = result.interrupted;
     out["lower_bound"] = result.lower_bound;
     out["bound"] = to_text(result.bound);

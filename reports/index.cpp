@@ -84,6 +84,10 @@ std::string index_markdown(const std::vector<IndexEntry>& entries) {
       "seeded random instances that meet the hypotheses and checks actual <= bound (>= for lower bounds). "
       "Each CSV has one row per point, exact values as p/q with a _decimal column beside each, and the columns "
       "ratio = actual/bound, in_scope and holds.\n\n";
+  // Random instances rarely press a bound; the search does (docs/search.md).
+  out +=
+      "The hardest instances found for the bounds by `olc_search` (a search over instances meeting each "
+      "result's hypotheses, re-evaluated exactly) are in [the search table](../search/index.md).\n\n";
   out += "| result | kind | rows | in scope | verdict | ratio actual/bound |\n|---|---|---|---|---|---|\n";
   for (const auto& e : entries)
     out += "| [" + e.sweep->label + "](#" + anchor(e.sweep->label) + ") | " + kind_text(*e.sweep) + " | " +

@@ -403,27 +403,44 @@ class Searcher {
     return instance;
   }
 
-  // The double objective of a genome, or nothing out of scope. Every
-  // hypothesis that is not certainly false counts as holding here (the
-  // instance too large for the exact re-check); the final exact
+  // The double objective of a genome, or nothing out of scope. A row that
+  // rounding leaves undecided (a hypothesis such as "eps = 0", or coverage
+  // through near-ties) is re-decided exactly, as olc_check does
+  // (recheck_exactly), when its double objective would matter: above
+  // `worth_recheck` (the current point, or the worst kept candidate).
+  // Otherwise an undecided hypothesis counts as holding; the final exact
   // re-evaluation decides.
-  std::optional<double> score(const Genome& g) {
+  std::optional<double> score(const Genome& g, double worth_recheck = -std::numeric_limits<double>::infinity()) {
     try {
       const auto exact = build(g);
       const auto instance = convert_instance<double>(exact);
       AnalysisOptions options;
       options.chunks = f_.chunks;
       auto a = analyse_instance(instance, options);
-      // As olc_check does: rows that rounding leaves undecided are re-decided exactly.
-      recheck_exactly(a, exact, options);
+      auto value_of = [&]() -> std::optional<double> {
+        const auto* row = find_row(a, o_.label);
+        if (!row || row->hypotheses_hold == Truth::no) return std::nullopt;
+        auto value = search_objective(*row, o_.objective);
+        if (!value || !std::isfinite(*value)) return std::nullopt;
+        return *value;
+      };
+      auto value = value_of();
       const auto* row = find_row(a, o_.label);
-      if (!row || row->hypotheses_hold == Truth::no) return std::nullopt;
-      auto value = search_objective(*row, o_.objective);
-      if (!value || !std::isfinite(*value)) return std::nullopt;
-      return *value;
+      if (value && *value > worth_recheck && row && needs_exact_recheck(*row)) {
+        ++exact_rechecks_;
+        recheck_exactly(a, exact, options);
+        value = value_of();
+      }
+      return value;
     } catch (const std::exception&) {  // not closed, a limit: out of scope
       return std::nullopt;
     }
+  }
+
+  // The least objective worth an exact re-check: what would enter the pool.
+  double pool_floor() const {
+    return static_cast<int>(pool_.size()) < o_.exact_candidates ? -std::numeric_limits<double>::infinity()
+                                                                : pool_.back().value;
   }
 
   struct Candidate {
@@ -464,7 +481,7 @@ class Searcher {
       const double slot_start = elapsed();
       while (elapsed() < until && !stop()) {
         Genome next = current_value ? mutate(current) : random_genome();
-        const auto value = score(next);
+        const auto value = score(next, std::max(pool_floor(), current_value.value_or(-1e300)));
         ++p.evaluations;
         if (value) {
           ++p.in_scope;
@@ -494,6 +511,7 @@ class Searcher {
     result.evaluations = p.evaluations;
     result.in_scope = p.in_scope;
     result.interrupted = stop();
+    result.exact_rechecks = exact_rechecks_;
     // Exact re-evaluation of the best candidates: the best exact objective
     // among those whose hypotheses all hold exactly.
     std::optional<Rational> best;
@@ -521,7 +539,7 @@ class Searcher {
         result.actual_hi = check.actual.hi;
         result.verdict = row->verdict;
         result.double_objective = c.value;
-        result.difference = check.lower_bound ? check.bound - check.actual.lo : check.actual.hi - check.bound;
+        result.difference = *search_objective(*row, SearchObjective::difference);
         result.ratio = search_objective(*row, SearchObjective::ratio);
         result.instance = std::move(instance);
       } catch (const std::exception& e) {
@@ -537,6 +555,7 @@ class Searcher {
   const LabelFamily& f_;
   std::mt19937_64 rng_;
   std::vector<Candidate> pool_;
+  std::uint64_t exact_rechecks_ = 0;
 };
 
 }  // namespace

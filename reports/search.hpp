@@ -66,6 +66,7 @@ struct SearchResult {
   double double_objective = 0;  // the objective the double search gave this instance
   std::uint64_t evaluations = 0, in_scope = 0;
   int exact_evaluations = 0;
+  std::uint64_t exact_rechecks = 0;  // undecided rows of the double search re-decided exactly
   bool interrupted = false;
   double seconds = 0;
   std::string rejection;  // why the last exactly re-evaluated candidate was rejected, if one was
