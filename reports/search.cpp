@@ -80,6 +80,10 @@ class Searcher {
   int A() const { return o_.actions; }
   int q() const { return o_.resolution; }
   int segment_length() const { return o_.h; }  // n = h
+  // thm:optvar's D* always starts everywhere: its coverage hypothesis (computed
+  // by the module) then holds, while a smaller start support almost never
+  // covers where D's random components go.
+  bool star_everywhere() const { return o_.star_everywhere || f_.family == Family::flagged; }
 
   int uniform(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
   double unit() { return std::uniform_real_distribution<double>(0, 1)(rng_); }
@@ -171,7 +175,7 @@ class Searcher {
       g.star_weight = mix ? uniform(1, q() - 1) : uniform(1, q());
       // D*'s start: every state (the sweeps' family) or a random support.
       g.star_start =
-          o_.star_everywhere || uniform(0, 1) ? Counts(static_cast<std::size_t>(S()), 1) : random_counts(S(), q());
+          star_everywhere() || uniform(0, 1) ? Counts(static_cast<std::size_t>(S()), 1) : random_counts(S(), q());
     }
     return g;
   }
@@ -252,7 +256,7 @@ class Searcher {
           transfer(g.star_policy[static_cast<std::size_t>(uniform(0, static_cast<int>(g.star_policy.size()) - 1))]);
           return;
         case 9:
-          if (!star || o_.star_everywhere) break;
+          if (!star || star_everywhere()) break;
           transfer(g.star_start);
           return;
         case 10:
@@ -407,7 +411,7 @@ class Searcher {
   // rounding leaves undecided (a hypothesis such as "eps = 0", or coverage
   // through near-ties) is re-decided exactly, as olc_check does
   // (recheck_exactly), when its double objective would matter: above
-  // `worth_recheck` (the current point, or the worst kept candidate).
+  // `worth_recheck` (the current point or the worst kept candidate, the lower).
   // Otherwise an undecided hypothesis counts as holding; the final exact
   // re-evaluation decides.
   std::optional<double> score(const Genome& g, double worth_recheck = -std::numeric_limits<double>::infinity()) {
@@ -481,7 +485,7 @@ class Searcher {
       const double slot_start = elapsed();
       while (elapsed() < until && !stop()) {
         Genome next = current_value ? mutate(current) : random_genome();
-        const auto value = score(next, std::max(pool_floor(), current_value.value_or(-1e300)));
+        const auto value = score(next, std::min(pool_floor(), current_value.value_or(-1e300)));
         ++p.evaluations;
         if (value) {
           ++p.in_scope;
