@@ -90,7 +90,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--budget", o.budget_seconds, "seconds of double search (the exact re-evaluation comes after)")
       ->capture_default_str();
-  app.add_option("--seed", o.seed, "seed of the search's random choices (same seed and options: same search)")
+  app.add_option("--seed", o.seed,
+                 "seed of the search's random choices (the search is bounded by time, so a rerun with the same "
+                 "seed follows the same path only as far as its budget lets it)")
       ->capture_default_str();
   app.add_option("--restarts", o.restarts, "random restarts; each gets an equal share of the budget")
       ->capture_default_str();

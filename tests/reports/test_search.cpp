@@ -318,7 +318,9 @@ TEST(Errata, LotteryChunkRewards) {
         const Rational reward = fp.Q.at(A).at(chunk) - power(gamma, h) * fp.V.at(E);
         // gamma c~ + ... + gamma^{h-1} c~: gamma c~ at h = 2 (E pays c~ after the chunk's second step).
         EXPECT_EQ(reward, c_tilde * (gamma - power(gamma, h)) / (1 - gamma));
-        if (h == 2) EXPECT_EQ(reward, gamma * c_tilde);
+        if (h == 2) {
+          EXPECT_EQ(reward, gamma * c_tilde);
+        }
         EXPECT_NE(reward, 2 * c * gamma);
       }
     }
