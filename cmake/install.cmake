@@ -1,5 +1,5 @@
-# `cmake --install build [--prefix DIR]`: olc_check, olc_sweep and olc_import,
-# the libraries (olc_mdp, olc_solvers, olc_properties, olc_reports,
+# `cmake --install build [--prefix DIR]`: olc_check, olc_sweep, olc_import and
+# olc_search, the libraries (olc_mdp, olc_solvers, olc_properties, olc_reports,
 # olc_importers; olc_kernel is all of the kernel) with their headers,
 # and the CMake package: find_package(olc) gives olc::kernel (and
 # olc::reports, olc::importers).
@@ -11,7 +11,7 @@ set(OLC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/olc CACHE STRING
 # "mdp/scalar.hpp", ...), so include/olc is the include directory of olc::kernel.
 set(OLC_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/olc)
 
-install(TARGETS olc_check olc_sweep olc_import RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS olc_check olc_sweep olc_import olc_search RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS olc_mdp olc_solvers olc_properties olc_kernel olc_reports olc_importers
         EXPORT olcTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
