@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 an instance written; 1 the output or trace could not be written; 2 bad options; 3 the "
       "written instance is a counterexample (hypotheses hold exactly, bound violated); 4 no instance in scope "
       "was found within the budget (nothing written); 130 interrupted twice."};
-  app.set_version_flag("--version", "olc_search " OLC_VERSION_STRING);
+  app.set_version_flag("--version", std::string("olc_search ") + version_string());
   SearchOptions o;
   std::string gamma_text, representation = "mixed", objective = "ratio", output, trace;
   bool json_output = false, quiet = false;
