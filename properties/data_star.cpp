@@ -2,6 +2,8 @@
 // instantiations at the end; the header declares them extern).
 #include "properties/data_star.hpp"
 
+#include <set>
+
 namespace olc {
 
 template <class S>
@@ -88,6 +90,20 @@ std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistri
             "', which D does not";
     });
     if (gap) return gap;
+  }
+  return std::nullopt;
+}
+
+template <class S>
+std::optional<std::string> star_closure_gap(const Mdp<S>& mdp, const DataDistribution<S>& star, int h) {
+  const auto support = support_states(star);
+  const std::set<int> inside(support.begin(), support.end());
+  for (int s : support) {
+    const auto m = data_marginals(mdp, star, s, h);
+    for (const auto& [next, p] : m.state.back())
+      if (p != S(0) && !inside.count(next))
+        return "from '" + mdp.state_names[static_cast<std::size_t>(s)] + "' D*'s segments reach '" +
+               mdp.state_names[static_cast<std::size_t>(next)] + "' at s_{t+h}, outside supp(P_D*(s_t))";
   }
   return std::nullopt;
 }

@@ -56,6 +56,12 @@ template <class S>
 std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
                                              const DataDistribution<S>& star, int h);
 
+// supp(P_D*(s_t)) contains every s_{t+h} of D*'s own segments, the
+// hypothesis corollary:vb and thm:suboptact need (reports/errata.md): the
+// first state outside it, with the start it is reached from.
+template <class S>
+std::optional<std::string> star_closure_gap(const Mdp<S>& mdp, const DataDistribution<S>& star, int h);
+
 // supp(P_D(s_t)) contains supp(P_D*(s_t)) (thm:compare).
 template <class S>
 std::optional<std::string> state_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
@@ -89,6 +95,8 @@ std::optional<int> star_coverage_gap(const Mdp<S>& mdp, const DataDistribution<S
       const Mdp<S>& mdp, const DataDistribution<S>& data, int length, const OptimalValues<S>& opt);                   \
   PREFIX template std::optional<std::string> chunk_support_gap<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, \
                                                                   const DataDistribution<S>& star, int h);            \
+  PREFIX template std::optional<std::string> star_closure_gap<S>(const Mdp<S>& mdp, const DataDistribution<S>& star,  \
+                                                                 int h);                                              \
   PREFIX template std::optional<std::string> state_support_gap<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, \
                                                                   const DataDistribution<S>& star);                   \
   PREFIX template std::optional<int> star_coverage_gap<S>(const Mdp<S>& mdp, const DataDistribution<S>* data,         \

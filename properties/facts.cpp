@@ -86,6 +86,7 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   a.data_star_optimal = collected_optimally(mdp, a.data_star.data, instance.segment_length(), a.optimal);
   if (a.data_star_optimal.optimal == Truth::no) a.data_star_not_optimal = a.data_star_optimal.witness;
   a.state_support_gap = state_support_gap(mdp, instance.data, a.data_star.data);
+  a.star_closure_gap = star_closure_gap(mdp, a.data_star.data, h);
   attempt(a, "olc_star", [&] {
     a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.limits.max_chunks});
   });

@@ -85,6 +85,7 @@ struct Analysis {
   OptimalityCheck data_star_optimal;
   std::optional<std::string> data_star_not_optimal;  // the certain failure of data_star_optimal
   std::optional<std::string> chunk_support_gap, state_support_gap;
+  std::optional<std::string> star_closure_gap;  // D*'s segments leave supp(P_D*(s_t))
   OlcResult<S> olc_star;
   ExecutedValue<S> v_tilde_ac;  // D*'s cloned chunk policy
   DataDistribution<S> flagged;  // D's components flagged optimal (D* of thm:optvar)

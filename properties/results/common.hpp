@@ -33,6 +33,11 @@ Hypothesis<S> star_optimal(const Analysis<S>& a);
 template <class S>
 Hypothesis<S> flagged_star_optimal(const Analysis<S>& a);
 
+// The correction of corollary:vb and thm:suboptact (reports/errata.md):
+// supp(P_D*(s_t)) contains the s_{t+h} of D*'s own segments.
+template <class S>
+Hypothesis<S> star_closed(const Analysis<S>& a);
+
 // A hypothesis whose quantity was not evaluated is undecided, never a
 // default read as holding (the rows needing it are not evaluated anyway).
 template <class S>
@@ -94,6 +99,7 @@ bool needs_missing(ResultRow<S>& row, const Analysis<S>& a, std::initializer_lis
   PREFIX template Hypothesis<S> obeys_dynamics<S>(const Analysis<S>& a, bool star);                           \
   PREFIX template Hypothesis<S> star_optimal<S>(const Analysis<S>& a);                                        \
   PREFIX template Hypothesis<S> flagged_star_optimal<S>(const Analysis<S>& a);                                \
+  PREFIX template Hypothesis<S> star_closed<S>(const Analysis<S>& a);                                         \
   PREFIX template void unless_evaluated<S>(Hypothesis<S> & h, const Analysis<S>& a, const char* quantity);    \
   PREFIX template Hypothesis<S> olc_constant<S>(const std::string& who, bool strong, const OlcResult<S>& olc, \
                                                 const Analysis<S>& a);                                        \

@@ -6,7 +6,7 @@ namespace olc::results {
 
 template <class S>
 CorollaryVbHypotheses<S> corollary_vb_hypotheses(const Analysis<S>& a) {
-  return {obeys_dynamics(a, true), star_optimal(a), olc_constant("D*", false, a.olc_star, a)};
+  return {obeys_dynamics(a, true), star_optimal(a), olc_constant("D*", false, a.olc_star, a), star_closed(a)};
 }
 
 template <class S>
@@ -16,9 +16,11 @@ ResultRow<S> corollary_vb(const Analysis<S>& a) {
   ResultRow<S> row;
   row.label = "corollary:vb";
   row.statement =
-      "V* - V*_ac <= V* - V~_ac <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D* optimal and weakly eps-OLC";
+      "V* - V*_ac <= V* - V~_ac <= gamma eps / ((1-gamma)(1-(1-eps)gamma^h)), D* optimal and weakly eps-OLC "
+      "(corrected: supp(P_D*(s_t)) closed under D*'s segments, see reports/errata.md)";
   if (needs_missing(row, a, {"olc_star", "V~_ac"})) return row;
   const auto hypotheses = corollary_vb_hypotheses(a);
+  row.corrected = true;
   row.hypotheses = hypotheses.list();
   const Truth hold = all_hold(row.hypotheses);
   const auto star_support = support_states(a.data_star.data);

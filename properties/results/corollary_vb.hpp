@@ -13,7 +13,8 @@ struct CorollaryVbHypotheses {
   Hypothesis<S> star_obeys_dynamics;  // assumption:data for D*
   Hypothesis<S> star_optimal;         // D* collected by an optimal policy
   Hypothesis<S> star_weak_olc;        // the computed weak eps_h of D*
-  std::vector<Hypothesis<S>> list() const { return {star_obeys_dynamics, star_optimal, star_weak_olc}; }
+  Hypothesis<S> star_closed;          // the correction (reports/errata.md)
+  std::vector<Hypothesis<S>> list() const { return {star_obeys_dynamics, star_optimal, star_weak_olc, star_closed}; }
 };
 
 template <class S>

@@ -11,7 +11,8 @@ ThmSuboptactHypotheses<S> thm_suboptact_hypotheses(const Analysis<S>& a) {
                               star_optimal(a),
                               olc_constant("D", true, a.olc, a),
                               olc_constant("D*", true, a.olc_star, a),
-                              chunk_support(a)};
+                              chunk_support(a),
+                              star_closed(a)};
   h.eps = std::max(a.olc.strong_eps, a.olc_star.strong_eps);
   h.eps_error = a.errors.probability;
   return h;
@@ -23,9 +24,12 @@ ResultRow<S> thm_suboptact(const Analysis<S>& a) {
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "thm:suboptact";
-  row.statement = "V* - V+_ac <= eps gamma/(1-gamma) [2/(1-(1-2eps)gamma^h) + 1/(1-(1-eps)gamma^h)]";
+  row.statement =
+      "V* - V+_ac <= eps gamma/(1-gamma) [2/(1-(1-2eps)gamma^h) + 1/(1-(1-eps)gamma^h)] (corrected: supp(P_D*(s_t)) "
+      "closed under D*'s segments, see reports/errata.md)";
   if (needs_missing(row, a, {"olc", "olc_star", "Vhat+_ac", "V+_ac", "chunk_support"})) return row;
   const auto hypotheses = thm_suboptact_hypotheses(a);
+  row.corrected = true;
   row.hypotheses = hypotheses.list();
   Check<S> check;
   check.claim = "V* - V+_ac <= bound on supp(P_D*(s_t))";

@@ -15,9 +15,11 @@ struct ThmSuboptactHypotheses {
   Hypothesis<S> star_optimal;                              // D* collected by an optimal policy
   Hypothesis<S> data_strong_olc, star_strong_olc;          // the computed strong eps_h of D and D*
   Hypothesis<S> chunk_support;                             // supp(D) contains supp(D*), per chunk
+  Hypothesis<S> star_closed;                               // the correction (reports/errata.md)
   S eps{0}, eps_error{0};                                  // the eps_h the bound is applied with
   std::vector<Hypothesis<S>> list() const {
-    return {data_obeys_dynamics, star_obeys_dynamics, star_optimal, data_strong_olc, star_strong_olc, chunk_support};
+    return {data_obeys_dynamics, star_obeys_dynamics, star_optimal, data_strong_olc,
+            star_strong_olc,     chunk_support,       star_closed};
   }
 };
 

@@ -223,7 +223,7 @@ TEST(SearchCli, InterruptKeepsTheBestSoFar) {
 // violated with every hypothesis holding exactly. In each, D*'s own segments
 // reach a state s_{t+h} outside supp(P_D*(s_t)), where the proofs' recursion
 // needs the bound again: the statements need supp(P_D*(s_t)) closed under
-// D*'s segments (reports/errata.md).
+// D*'s segments (reports/errata.md), the hypothesis the panel adds.
 TEST(SearchCounterexamples, FailWhenDStarIsNotClosed) {
   for (const auto& [file, label] : {std::pair<std::string, std::string>{"corollary_vb.json", "corollary:vb"},
                                     {"thm_suboptact_open_start.json", "thm:suboptact"},
@@ -233,8 +233,27 @@ TEST(SearchCounterexamples, FailWhenDStarIsNotClosed) {
     const auto a = analyse_instance(instance);
     const auto* row = find_row(a, label);
     ASSERT_NE(row, nullptr);
-    for (const auto& h : row->hypotheses) EXPECT_EQ(h.holds, Truth::yes) << h.name;
-    EXPECT_EQ(row->verdict, Verdict::violated);
+    // The printed hypotheses all hold, and every choice breaks the bound: the
+    // statement as printed is false. The panel checks the corrected statement,
+    // whose closure hypothesis fails here, so the row is out of scope.
+    int closure_hypotheses = 0;
+    for (const auto& h : row->hypotheses) {
+      if (h.name.find("s_{t+h} of D*'s segments") != std::string::npos) {
+        ++closure_hypotheses;
+        EXPECT_EQ(h.holds, Truth::no);
+        EXPECT_FALSE(h.witness.empty());
+      } else {
+        EXPECT_EQ(h.holds, Truth::yes) << h.name;
+      }
+    }
+    EXPECT_EQ(closure_hypotheses, 1);
+    EXPECT_EQ(row->verdict, Verdict::out_of_scope);
+    ASSERT_FALSE(row->checks.empty());
+    const auto& check = row->checks.front();
+    if (check.lower_bound)
+      EXPECT_LT(check.actual.hi, check.bound) << "thm:compare's lower bound holds for some choice";
+    else
+      EXPECT_GT(check.actual.lo, check.bound) << "some choice meets the printed bound";
     ASSERT_TRUE(instance.data_star.has_value());
     const auto support = support_states(*instance.data_star);
     bool leaves = false;
