@@ -1,0 +1,698 @@
+// The paper's algorithms (algo:dqc and the baselines of "Experimental Setup":
+// QC, DQC, DQC-naive, NS, OS, QC-NS) at their tabular population fixed
+// points (docs/algorithms.md). Each is one instance of a common shape:
+//
+//   critic   Q(s, k)  = E_D[R_{t:t+m} + gamma^m V(s_{t+m}) | s, a_{t:t+|k|} = k]
+//   partial  Q^P(s, p) = kappa_d-expectile of Q(s, k) over k extending p,
+//                        under P_D(k | s, p)            (eq:dqc-max)
+//   value    V(s)     = kappa_b-quantile of Q^P(s, p) under P_D(p | s)
+//                                                       (eq:imp-backup)
+//   policy   best-of-N over p ~ P_D(p | s) by Q^P       (eq:dqc-final)
+//   executed the first E actions of p blind, then re-plan.
+//
+// kappa = 1 is the hard maximum over the support. Expectile and quantile are
+// monotone and translation-equivariant, so the value operator is a
+// gamma^m-contraction in the sup norm: one fixed point.
+//
+// Exact mode: the active pieces (the expectile's split, the quantile's atom)
+// are found by value iteration in double, the linear system of those pieces is
+// solved exactly, and the result is accepted only if it satisfies the
+// defining equations exactly; otherwise the pieces are re-read from the exact
+// candidate and the system re-solved. Floating modes: the same, then the
+// residual is computed in exact arithmetic on the model as stored, which
+// certifies |V - V_exact| <= residual / (1 - gamma^m).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "mdp/chunk_tree.hpp"
+#include "properties/olc.hpp"
+#include "solvers/chunk_values.hpp"
+#include "solvers/executed_value.hpp"
+#include "solvers/optimal.hpp"
+
+namespace olc {
+
+enum class Algorithm { qc, dqc, dqc_naive, ns, os, qc_ns };
+inline constexpr Algorithm all_algorithms[] = {Algorithm::qc, Algorithm::dqc, Algorithm::dqc_naive,
+                                               Algorithm::ns, Algorithm::os,  Algorithm::qc_ns};
+
+inline const char* algorithm_name(Algorithm a) {
+  switch (a) {
+    case Algorithm::qc:
+      return "QC";
+    case Algorithm::dqc:
+      return "DQC";
+    case Algorithm::dqc_naive:
+      return "DQC-naive";
+    case Algorithm::ns:
+      return "NS";
+    case Algorithm::os:
+      return "OS";
+    case Algorithm::qc_ns:
+      return "QC-NS";
+  }
+  return "?";
+}
+
+struct AlgorithmParameters {
+  int h = 1;                        // critic chunk length
+  int h_a = 1;                      // policy (partial) chunk length, 1 <= h_a <= h
+  int n = 1;                        // n-step return length (NS, QC-NS)
+  Rational kappa_d{1}, kappa_b{1};  // in (0, 1]; 1: the hard in-support maximum
+  std::uint64_t best_of = 0;        // N of best-of-N; 0: N = infinity (the argmax)
+  std::uint64_t max_chunks = 1000000;
+};
+
+// Lengths: the critic conditions on a_{t:t+critic}, its target is the
+// backup-step return; the policy picks a_{t:t+policy} and executes the
+// first `executed` actions of it.
+struct AlgorithmShape {
+  int critic = 1, backup = 1, policy = 1, executed = 1;
+};
+
+// Throws std::invalid_argument for parameters outside their ranges and
+// UndefinedQuantity where an algorithm does not exist for them (QC-NS with n < h_a).
+inline AlgorithmShape algorithm_shape(Algorithm a, const AlgorithmParameters& p) {
+  if (p.h < 1 || p.h_a < 1 || p.h_a > p.h || p.n < 1)
+    throw std::invalid_argument("the algorithms need 1 <= h_a <= h and n >= 1");
+  for (const Rational* k : {&p.kappa_d, &p.kappa_b})
+    if (*k <= 0 || *k > 1) throw std::invalid_argument("kappa must lie in (0, 1]");
+  switch (a) {
+    case Algorithm::qc:
+      return {p.h, p.h, p.h, p.h};
+    case Algorithm::dqc:
+      return {p.h, p.h, p.h_a, p.h_a};
+    case Algorithm::dqc_naive:
+      return {p.h, p.h, p.h, p.h_a};
+    case Algorithm::ns:
+      return {1, p.n, 1, 1};
+    case Algorithm::os:
+      return {1, 1, 1, 1};
+    case Algorithm::qc_ns:
+      if (p.n < p.h_a) throw UndefinedQuantity("QC-NS needs n >= h_a: its critic on h_a-chunks takes n-step targets");
+      return {p.h_a, p.n, p.h_a, p.h_a};
+  }
+  return {};
+}
+
+template <class S>
+struct CriticKey {
+  std::vector<int> actions;  // a_{t:t+critic}
+  S probability;             // P_D(k | s_t)
+  Option<S> nominal;         // E_D[R_{t:t+m} | s, k], gamma^m, P_D(s_{t+m} | s, k)
+};
+
+template <class S>
+struct PolicyKey {
+  std::vector<int> actions;      // a_{t:t+policy}
+  S probability;                 // P_D(p | s_t)
+  std::vector<int> completions;  // indices of the critic keys extending p
+};
+
+template <class S>
+struct AlgorithmStateModel {
+  int state = 0;
+  std::vector<CriticKey<S>> critic;
+  std::vector<PolicyKey<S>> policy;
+};
+
+template <class S>
+struct AlgorithmModel {
+  AlgorithmShape shape;
+  S discount{1}, kappa_d{1}, kappa_b{1};
+  int num_states = 0;
+  std::vector<AlgorithmStateModel<S>> states;  // the support, ascending
+};
+
+namespace detail {
+
+template <class S>
+void add_scaled(std::vector<std::pair<int, S>>& into, const std::vector<std::pair<int, S>>& law, const S& weight) {
+  for (const auto& [x, p] : law) {
+    auto it = std::find_if(into.begin(), into.end(), [&](const auto& e) { return e.first == x; });
+    if (it == into.end())
+      into.push_back({x, p * weight});
+    else
+      it->second += p * weight;
+  }
+}
+
+// Explicit segments and open-loop chunks have the data's segment length L:
+// a chunk longer than that is not in the data.
+template <class S>
+void require_segment_length(const DataDistribution<S>& data, int length) {
+  for (const auto& c : data.components) {
+    std::size_t have = 0;
+    if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+      for (const auto& chunks : o->chunks_at)
+        if (!chunks.empty()) have = chunks.front().actions.size();
+    } else if (const auto* e = std::get_if<EmpiricalBehaviour<S>>(&c.behaviour)) {
+      if (!e->segments.empty()) have = e->segments.front().actions.size();
+    } else {
+      continue;
+    }
+    if (have < static_cast<std::size_t>(length))
+      throw UndefinedQuantity("component '" + c.name + "' holds segments of " + std::to_string(have) +
+                              " actions, fewer than the " + std::to_string(length) + " the algorithm's target needs");
+  }
+}
+
+}  // namespace detail
+
+// The tabular model of one algorithm: per start state of D its critic keys
+// (with their nominal options) and policy keys. Throws UndefinedQuantity
+// where s_{t+m} leaves the data (as Qhat+_ac does), ChunkLimitError past
+// `max_chunks` supported backup-length chunks.
+template <class S>
+AlgorithmModel<S> algorithm_model(const Mdp<S>& mdp, const DataDistribution<S>& data, const AlgorithmShape& shape,
+                                  const S& kappa_d, const S& kappa_b, std::uint64_t max_chunks,
+                                  const char* what = "the algorithm's critic") {
+  detail::require_segment_length(data, shape.backup);
+  check_chunk_limit(mdp, data, shape.backup, max_chunks);
+  AlgorithmModel<S> model;
+  model.shape = shape;
+  model.discount = power(mdp.gamma, shape.backup);
+  model.kappa_d = kappa_d;
+  model.kappa_b = kappa_b;
+  model.num_states = mdp.num_states();
+  const auto starts = start_distribution(data);
+  for (const auto& start : starts) {
+    AlgorithmStateModel<S> state;
+    state.state = start.first;
+    std::map<std::vector<int>, int> critic_index;
+    // Unnormalised sums per critic key: P(k), E[R 1{k}], P(s_{t+m}, k).
+    for_each_supported_chunk(mdp, data, state.state, shape.backup, [&](const ChunkLeaf<S>& leaf) {
+      detail::require_inside(mdp, data, starts, state.state, leaf.joint[static_cast<std::size_t>(shape.backup)],
+                             shape.backup, what);
+      std::vector<int> key(leaf.actions.begin(), leaf.actions.begin() + shape.critic);
+      auto [it, inserted] = critic_index.try_emplace(key, static_cast<int>(state.critic.size()));
+      if (inserted) state.critic.push_back({key, S(0), Option<S>{S(0), model.discount, {}}});
+      auto& entry = state.critic[static_cast<std::size_t>(it->second)];
+      entry.probability += leaf.probability;
+      S discount(1);
+      for (int k = 0; k < shape.backup; ++k) {
+        for (const auto& [x, q] : leaf.joint[static_cast<std::size_t>(k)])
+          entry.nominal.reward += discount * q * mdp.reward(x, leaf.actions[static_cast<std::size_t>(k)]);
+        discount *= mdp.gamma;
+      }
+      detail::add_scaled(entry.nominal.next, detail::as_list(leaf.joint[static_cast<std::size_t>(shape.backup)]), S(1));
+    });
+    std::map<std::vector<int>, int> policy_index;
+    for (std::size_t i = 0; i < state.critic.size(); ++i) {
+      auto& entry = state.critic[i];
+      const S inverse = S(1) / entry.probability;
+      entry.nominal.reward *= inverse;
+      for (auto& [x, p] : entry.nominal.next) p *= inverse;
+      std::sort(entry.nominal.next.begin(), entry.nominal.next.end(),
+                [](const auto& a, const auto& b) { return a.first < b.first; });
+      std::vector<int> key(entry.actions.begin(), entry.actions.begin() + shape.policy);
+      auto [it, inserted] = policy_index.try_emplace(key, static_cast<int>(state.policy.size()));
+      if (inserted) state.policy.push_back({key, S(0), {}});
+      auto& p = state.policy[static_cast<std::size_t>(it->second)];
+      p.probability += entry.probability;
+      p.completions.push_back(static_cast<int>(i));
+    }
+    model.states.push_back(std::move(state));
+  }
+  return model;
+}
+
+// How a kappa-expectile sits in its distribution: side[i] = 1 for values at
+// or above it, 0 below, 2 for the single maximiser when kappa = 1. The
+// expectile is then the weighted mean with weights kappa w_i (above) and
+// (1 - kappa) w_i (below): linear in the values, piece by piece.
+template <class S>
+struct ImplicitMax {
+  S value;
+  std::vector<char> side;
+};
+
+// The kappa-expectile of the law sum_i w_i delta_{x_i} (w_i > 0): the root of
+// kappa E[(X - t)_+] = (1 - kappa) E[(t - X)_+] (eq:imp-backup's expectile
+// loss at its minimum). g(t) is strictly decreasing and linear between
+// consecutive distinct values, so the root is in the first gap [y_j, y_{j+1}]
+// whose split's linear root does not pass y_{j+1}.
+template <class S>
+ImplicitMax<S> expectile(const std::vector<S>& x, const std::vector<S>& w, const S& kappa) {
+  const std::size_t m = x.size();
+  ImplicitMax<S> out{S(0), std::vector<char>(m, 0)};
+  if (kappa == S(1)) {
+    std::size_t arg = 0;
+    for (std::size_t i = 1; i < m; ++i)
+      if (x[i] > x[arg]) arg = i;
+    out.value = x[arg];
+    out.side[arg] = 2;
+    return out;
+  }
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  S above_mass(0), above_sum(0), below_mass(0), below_sum(0);
+  for (std::size_t i : order) above_mass += w[i], above_sum += w[i] * x[i];
+  const S one_minus = S(1) - kappa;
+  std::size_t split = 0;  // order[0 .. split) below
+  S root = x[order[m - 1]];
+  while (split < m) {
+    // Move the next run of equal values below.
+    const S y = x[order[split]];
+    while (split < m && x[order[split]] == y) {
+      const std::size_t i = order[split];
+      above_mass -= w[i], above_sum -= w[i] * x[i];
+      below_mass += w[i], below_sum += w[i] * x[i];
+      ++split;
+    }
+    if (split == m) {  // one distinct value left: it is the expectile
+      root = y;
+      break;
+    }
+    const S candidate = (kappa * above_sum + one_minus * below_sum) / (kappa * above_mass + one_minus * below_mass);
+    if (candidate <= x[order[split]]) {
+      root = candidate;
+      break;
+    }
+  }
+  for (std::size_t j = 0; j < m; ++j) out.side[order[j]] = j < split ? 0 : 1;
+  out.value = root;
+  return out;
+}
+
+// The lower kappa-quantile inf{v : F(v) >= kappa} of sum_i w_i delta_{x_i}
+// (the smallest minimiser of eq:imp-backup's quantile loss), as the index of
+// an atom attaining it; kappa = 1: the maximum. Weights are normalised by
+// their sum.
+template <class S>
+std::size_t lower_quantile(const std::vector<S>& x, const std::vector<S>& w, const S& kappa) {
+  const std::size_t m = x.size();
+  std::size_t arg = 0;
+  if (kappa == S(1)) {
+    for (std::size_t i = 1; i < m; ++i)
+      if (x[i] > x[arg]) arg = i;
+    return arg;
+  }
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  S total(0), cumulative(0);
+  for (const auto& p : w) total += p;
+  const S target = kappa * total;
+  for (std::size_t j = 0; j < m; ++j) {
+    cumulative += w[order[j]];
+    // The whole run of equal values counts: F(v) includes every atom at v.
+    if (j + 1 < m && x[order[j + 1]] == x[order[j]]) continue;
+    if (cumulative >= target) return order[j];
+  }
+  return order[m - 1];
+}
+
+// The operator's active pieces: per start state, per policy key, the
+// expectile's sides over its completions, and the quantile's atom.
+struct AlgorithmPieces {
+  std::vector<std::vector<std::vector<char>>> side;
+  std::vector<int> atom;
+  bool operator==(const AlgorithmPieces&) const = default;
+};
+
+// One application of the operator at V (over all states; 0 off the support):
+// Q over critic keys, Q^P over policy keys, the new V per start state and
+// the pieces that produced it.
+template <class S>
+struct AlgorithmStep {
+  std::vector<std::vector<S>> Q, QP;
+  std::vector<S> V;  // per entry of model.states
+  AlgorithmPieces pieces;
+};
+
+template <class S>
+AlgorithmStep<S> apply_algorithm_operator(const AlgorithmModel<S>& model, const std::vector<S>& value) {
+  AlgorithmStep<S> out;
+  const std::size_t n = model.states.size();
+  out.Q.resize(n), out.QP.resize(n), out.V.resize(n);
+  out.pieces.side.resize(n), out.pieces.atom.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& st = model.states[i];
+    for (const auto& k : st.critic) out.Q[i].push_back(option_value(k.nominal, value));
+    std::vector<S> weights;
+    for (const auto& p : st.policy) {
+      std::vector<S> x, w;
+      for (int c : p.completions) {
+        x.push_back(out.Q[i][static_cast<std::size_t>(c)]);
+        w.push_back(st.critic[static_cast<std::size_t>(c)].probability);
+      }
+      auto e = expectile(x, w, model.kappa_d);
+      out.QP[i].push_back(e.value);
+      out.pieces.side[i].push_back(std::move(e.side));
+      weights.push_back(p.probability);
+    }
+    const std::size_t atom = lower_quantile(out.QP[i], weights, model.kappa_b);
+    out.pieces.atom[i] = static_cast<int>(atom);
+    out.V[i] = out.QP[i][atom];
+  }
+  return out;
+}
+
+// For fixed pieces V(s) is one mixture of the critic keys' options: the
+// linear system of a fixed choice in the semi-MDP of those mixtures.
+template <class S>
+SemiMdp<S> piece_model(const AlgorithmModel<S>& model, const AlgorithmPieces& pieces) {
+  SemiMdp<S> semi;
+  semi.options.resize(static_cast<std::size_t>(model.num_states));
+  for (std::size_t i = 0; i < model.states.size(); ++i) {
+    const auto& st = model.states[i];
+    const auto atom = static_cast<std::size_t>(pieces.atom[i]);
+    const auto& p = st.policy[atom];
+    const auto& side = pieces.side[i][atom];
+    S normaliser(0);
+    for (std::size_t j = 0; j < p.completions.size(); ++j) {
+      const S& w = st.critic[static_cast<std::size_t>(p.completions[j])].probability;
+      if (side[j] == 2) normaliser += w;
+      if (side[j] == 1) normaliser += model.kappa_d * w;
+      if (side[j] == 0) normaliser += (S(1) - model.kappa_d) * w;
+    }
+    Option<S> mixture{S(0), model.discount, {}};
+    for (std::size_t j = 0; j < p.completions.size(); ++j) {
+      const auto& k = st.critic[static_cast<std::size_t>(p.completions[j])];
+      const S factor = side[j] == 2 ? S(1) : side[j] == 1 ? model.kappa_d : S(1) - model.kappa_d;
+      const S beta = factor * k.probability / normaliser;
+      if (beta == S(0)) continue;
+      mixture.reward += beta * k.nominal.reward;
+      detail::add_scaled(mixture.next, k.nominal.next, beta);
+    }
+    semi.options[static_cast<std::size_t>(st.state)].push_back(std::move(mixture));
+  }
+  return semi;
+}
+
+template <class S>
+std::vector<S> solve_pieces(const AlgorithmModel<S>& model, const AlgorithmPieces& pieces) {
+  return evaluate_choice(piece_model(model, pieces), std::vector<int>(static_cast<std::size_t>(model.num_states), 0));
+}
+
+template <class S>
+std::vector<S> spread(const AlgorithmModel<S>& model, const std::vector<S>& per_start) {
+  std::vector<S> value(static_cast<std::size_t>(model.num_states), S(0));
+  for (std::size_t i = 0; i < model.states.size(); ++i)
+    value[static_cast<std::size_t>(model.states[i].state)] = per_start[i];
+  return value;
+}
+
+namespace detail {
+
+// Value iteration of the contraction in double: its pieces seed the solve.
+inline std::vector<double> iterate_in_double(const AlgorithmModel<double>& model) {
+  std::vector<double> value(static_cast<std::size_t>(model.num_states), 0.0);
+  if (model.discount >= 1) throw std::runtime_error("the algorithms' fixed points need gamma < 1");
+  for (long iteration = 0; iteration < 1000000; ++iteration) {
+    auto step = apply_algorithm_operator(model, value);
+    double change = 0, scale = 1;
+    auto next = spread(model, step.V);
+    for (std::size_t s = 0; s < next.size(); ++s)
+      change = std::max(change, std::fabs(next[s] - value[s])), scale = std::max(scale, std::fabs(next[s]));
+    value = std::move(next);
+    if (change * model.discount / (1 - model.discount) <= 1e-13 * scale) break;
+  }
+  return value;
+}
+
+template <class To, class From, class Convert>
+AlgorithmModel<To> convert_model(const AlgorithmModel<From>& in, Convert convert) {
+  AlgorithmModel<To> out;
+  out.shape = in.shape;
+  out.discount = convert(in.discount), out.kappa_d = convert(in.kappa_d), out.kappa_b = convert(in.kappa_b);
+  out.num_states = in.num_states;
+  for (const auto& st : in.states) {
+    AlgorithmStateModel<To> t;
+    t.state = st.state;
+    for (const auto& k : st.critic) {
+      Option<To> o{convert(k.nominal.reward), convert(k.nominal.discount), {}};
+      for (const auto& [x, p] : k.nominal.next) o.next.push_back({x, convert(p)});
+      t.critic.push_back({k.actions, convert(k.probability), std::move(o)});
+    }
+    for (const auto& p : st.policy) t.policy.push_back({p.actions, convert(p.probability), p.completions});
+    out.states.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace detail
+
+// Every double and MPFR number is a rational: its exact value.
+inline Rational exact_rational(double x) { return Rational(x); }
+inline Rational exact_rational(const Rational& x) { return x; }
+inline Rational exact_rational(const Mpfr& x) {
+  mpz_t mantissa;
+  mpz_init(mantissa);
+  const mpfr_exp_t exponent = mpfr_get_z_2exp(mantissa, x.backend().data());
+  Rational out;
+  mpq_set_z(out.backend().data(), mantissa);
+  mpz_clear(mantissa);
+  if (exponent >= 0)
+    mpq_mul_2exp(out.backend().data(), out.backend().data(), static_cast<mp_bitcnt_t>(exponent));
+  else
+    mpq_div_2exp(out.backend().data(), out.backend().data(), static_cast<mp_bitcnt_t>(-exponent));
+  return out;
+}
+
+template <class S>
+struct AlgorithmFixedPoint {
+  AlgorithmModel<S> model;
+  std::vector<S> V;       // over all states: V(s) at start states of D, 0 elsewhere
+  AlgorithmStep<S> step;  // the operator at V: Q, Q^P and the pieces
+  // Floating modes: the certified sup-norm distance to the exact fixed point
+  // of the model as stored. 0 in exact mode, where V satisfies its
+  // defining equations exactly.
+  S error_bound{0};
+  int piece_rounds = 0;  // linear solves until the pieces were consistent
+};
+
+// The fixed point of the algorithm's operator on `model`. Exact mode throws
+// std::runtime_error if 50 rounds of re-reading the pieces from the exact
+// candidate do not reach a consistent set (never observed; docs/algorithms.md).
+template <class S>
+AlgorithmFixedPoint<S> algorithm_fixed_point(AlgorithmModel<S> model) {
+  AlgorithmFixedPoint<S> out;
+  AlgorithmPieces pieces;
+  {
+    auto seed_model = detail::convert_model<double>(model, [](const S& x) { return to_double(x); });
+    auto seed = detail::iterate_in_double(seed_model);
+    pieces = apply_algorithm_operator(seed_model, seed).pieces;
+  }
+  for (int round = 1;; ++round) {
+    out.V = solve_pieces(model, pieces);
+    out.step = apply_algorithm_operator(model, out.V);
+    out.piece_rounds = round;
+    bool consistent;
+    if constexpr (is_exact<S>()) {
+      consistent = spread(model, out.step.V) == out.V;
+    } else {
+      consistent = out.step.pieces == pieces;
+    }
+    if (consistent) break;
+    if (round >= 50) {
+      if constexpr (is_exact<S>())
+        throw std::runtime_error("the algorithm's exact fixed point was not found in 50 rounds of pieces");
+      else
+        break;  // the certified bound below still holds
+    }
+    pieces = out.step.pieces;
+  }
+  if constexpr (!is_exact<S>()) {
+    // The exact residual of V under the exact operator of the stored model.
+    auto exact = detail::convert_model<Rational>(model, [](const S& x) { return exact_rational(x); });
+    std::vector<Rational> value;
+    for (const auto& v : out.V) value.push_back(exact_rational(v));
+    auto step = apply_algorithm_operator(exact, value);
+    Rational residual(0);
+    for (std::size_t i = 0; i < exact.states.size(); ++i)
+      residual = std::max(residual, abs_value(step.V[i] - value[static_cast<std::size_t>(exact.states[i].state)]));
+    const Rational bound = residual / (Rational(1) - exact.discount);
+    // Rounded up into S: one relative ulp more than the nearest.
+    out.error_bound = from_rational<S>(bound) * (S(1) + S(4) * unit_roundoff<S>());
+  }
+  out.model = std::move(model);
+  return out;
+}
+
+// The policy each algorithm extracts at a start state, over its policy keys.
+template <class S>
+struct ExtractedPolicy {
+  std::vector<S> probability;  // finite N: P(pick p); N = infinity: 1/|argmax| on the argmax set
+  std::vector<int> argmax;     // N = infinity: the tied maximisers (free choices)
+  // Floating modes: false if two Q^P values that the policy's law tells apart
+  // lie within their certified errors (the law may then be another).
+  bool order_certain = true;
+};
+
+namespace detail {
+
+template <class S>
+S integer_power(S base, std::uint64_t exponent) {
+  S result(1);
+  while (exponent) {
+    if (exponent & 1) result *= base;
+    exponent >>= 1;
+    if (exponent) base *= base;
+  }
+  return result;
+}
+
+}  // namespace detail
+
+// Best-of-N from the behaviour's partial-chunk law P_D(p | s) by Q^P: with F
+// the law's CDF over the Q^P values, the largest of N draws has value v with
+// probability F(v)^N - F(v-)^N; a uniformly random choice among the draws
+// attaining it picks each key at v in proportion to its P_D(p | s) (how ties
+// are split). N = infinity: the argmax set over the supported keys.
+template <class S>
+ExtractedPolicy<S> best_of_n(const std::vector<S>& qp, const std::vector<S>& weights, std::uint64_t best_of,
+                             const S& qp_error) {
+  const std::size_t m = qp.size();
+  ExtractedPolicy<S> out;
+  out.probability.assign(m, S(0));
+  const S tie = S(2) * qp_error + improvement_tolerance<S>();
+  if (best_of == 0) {
+    S best = qp[0];
+    for (const auto& q : qp) best = std::max(best, q);
+    // Floating modes: the argmax within 2 errors of the computed maximum
+    // holds every exact maximiser; it is certain if its values are one.
+    for (std::size_t i = 0; i < m; ++i)
+      if (is_exact<S>() ? qp[i] == best : abs_value(qp[i] - best) <= tie) {
+        out.argmax.push_back(static_cast<int>(i));
+        if (qp[i] != best) out.order_certain = false;
+      }
+    for (int i : out.argmax)
+      out.probability[static_cast<std::size_t>(i)] = S(1) / S(static_cast<double>(out.argmax.size()));
+    return out;
+  }
+  // Finite N: the law depends on the whole order; values computed equal are
+  // taken as ties, values apart by less than their errors make it uncertain.
+  if constexpr (!is_exact<S>()) {
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::size_t j = i + 1; j < m; ++j)
+        if (qp[i] != qp[j] && abs_value(qp[i] - qp[j]) <= tie) out.order_certain = false;
+  }
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return qp[a] < qp[b]; });
+  S total(0);
+  for (const auto& w : weights) total += w;
+  S below(0);  // F(v-)
+  for (std::size_t j = 0; j < m;) {
+    std::size_t end = j;
+    S group(0);
+    while (end < m && qp[order[end]] == qp[order[j]]) group += weights[order[end]], ++end;
+    const S at = below + group;
+    const S mass = detail::integer_power(at / total, best_of) - detail::integer_power(below / total, best_of);
+    for (std::size_t k = j; k < end; ++k) out.probability[order[k]] = mass * weights[order[k]] / group;
+    below = at;
+    j = end;
+  }
+  return out;
+}
+
+template <class S>
+struct AlgorithmResult {
+  Algorithm algorithm;
+  AlgorithmShape shape;
+  AlgorithmFixedPoint<S> fixed_point;
+  std::map<int, ExtractedPolicy<S>> policy;  // per start state of D
+  ExecutedValue<S> executed;                 // the true value of executing the policy
+  bool order_certain = true;                 // every state's ExtractedPolicy::order_certain
+  // Where it does not exist on this instance (executed values then empty).
+  std::optional<std::string> not_evaluated;
+  const AlgorithmStateModel<S>& at(int state) const {
+    for (const auto& st : fixed_point.model.states)
+      if (st.state == state) return st;
+    throw std::out_of_range("not a start state of the data");
+  }
+};
+
+// The policy's options: per start state the blind rollouts of the first E
+// actions of its keys (a mixture for finite N, the tied keys for N = infinity).
+template <class S>
+std::vector<std::vector<Option<S>>> policy_options(const Mdp<S>& mdp, const AlgorithmResult<S>& r,
+                                                   std::uint64_t best_of) {
+  std::vector<std::vector<Option<S>>> covered(static_cast<std::size_t>(mdp.num_states()));
+  for (const auto& st : r.fixed_point.model.states) {
+    const auto& law = r.policy.at(st.state);
+    auto rollout = [&](std::size_t i) {
+      const auto& actions = st.policy[i].actions;
+      auto o = blind_rollout(mdp, st.state, std::vector<int>(actions.begin(), actions.begin() + r.shape.executed));
+      if (!o)
+        throw UndefinedQuantity(std::string(algorithm_name(r.algorithm)) + ": a partial chunk chosen at '" +
+                                mdp.state_names[static_cast<std::size_t>(st.state)] +
+                                "' plays an action that is unavailable where blind execution reaches");
+      return *o;
+    };
+    auto& options = covered[static_cast<std::size_t>(st.state)];
+    if (best_of == 0) {
+      for (int i : law.argmax) options.push_back(rollout(static_cast<std::size_t>(i)));
+      continue;
+    }
+    Option<S> mixture{S(0), power(mdp.gamma, r.shape.executed), {}};
+    for (std::size_t i = 0; i < st.policy.size(); ++i) {
+      if (law.probability[i] == S(0)) continue;
+      auto o = rollout(i);
+      mixture.reward += law.probability[i] * o.reward;
+      detail::add_scaled(mixture.next, o.next, law.probability[i]);
+    }
+    options.push_back(std::move(mixture));
+  }
+  return covered;
+}
+
+// One algorithm on one instance: fixed point, policy, true value.
+template <class S>
+AlgorithmResult<S> run_algorithm(const Mdp<S>& mdp, const DataDistribution<S>& data, Algorithm algorithm,
+                                 const AlgorithmParameters& parameters, std::uint64_t max_nodes = 50000000) {
+  AlgorithmResult<S> r;
+  r.algorithm = algorithm;
+  r.shape = algorithm_shape(algorithm, parameters);
+  auto model = algorithm_model(mdp, data, r.shape, from_rational<S>(parameters.kappa_d),
+                               from_rational<S>(parameters.kappa_b), parameters.max_chunks, algorithm_name(algorithm));
+  r.fixed_point = algorithm_fixed_point(std::move(model));
+  // Q^P = r + gamma^m E V, expectile 1-Lipschitz: its error is at most gamma^m times V's.
+  const S qp_error = r.fixed_point.model.discount * r.fixed_point.error_bound;
+  for (std::size_t i = 0; i < r.fixed_point.model.states.size(); ++i) {
+    const auto& st = r.fixed_point.model.states[i];
+    std::vector<S> weights;
+    for (const auto& p : st.policy) weights.push_back(p.probability);
+    auto law = best_of_n(r.fixed_point.step.QP[i], weights, parameters.best_of, qp_error);
+    r.order_certain = r.order_certain && law.order_certain;
+    r.policy.emplace(st.state, std::move(law));
+  }
+  const auto covered = policy_options(mdp, r, parameters.best_of);
+  r.executed = r.shape.executed == 1
+                   ? executed_value(mdp, covered)
+                   : chunk_executed_value(mdp, r.shape.executed, covered, max_nodes, algorithm_name(algorithm));
+  return r;
+}
+
+// Every algorithm; one that does not exist here (UndefinedQuantity) is
+// listed with the reason.
+template <class S>
+std::vector<AlgorithmResult<S>> run_algorithms(const Mdp<S>& mdp, const DataDistribution<S>& data,
+                                               const AlgorithmParameters& parameters,
+                                               std::uint64_t max_nodes = 50000000) {
+  std::vector<AlgorithmResult<S>> out;
+  for (Algorithm a : all_algorithms) {
+    try {
+      out.push_back(run_algorithm(mdp, data, a, parameters, max_nodes));
+    } catch (const UndefinedQuantity& e) {
+      AlgorithmResult<S> r;
+      r.algorithm = a;
+      r.not_evaluated = e.what();
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+}  // namespace olc
