@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/algorithms_report.hpp"
 #include "mdp/json_io.hpp"
 #include "mdp/out_of_memory.hpp"
 #include "mdp/representable.hpp"
@@ -28,6 +29,7 @@ struct Options {
   bool chunks = true;
   bool exact_recheck = true;
   ReadOptions limits;  // the reader's limits (--max-input-bytes, ...)
+  algorithms_cli::Options algorithms;
 };
 
 constexpr int exit_io = 1;
@@ -211,6 +213,8 @@ void panel_text(std::ostringstream& text, const ResultRow<S>& row, Name name) {
 
 template <class S>
 int report(const Instance<S>& instance, const Options& options, const Instance<Rational>* exact) {
+  if (options.algorithms.enabled)
+    return algorithms_cli::report(instance, options.algorithms, options.json_output, options.scalar, options.max_chunks);
   AnalysisOptions analysis_options;
   analysis_options.chunks = options.chunks;
   analysis_options.max_chunks = options.max_chunks;
@@ -496,6 +500,7 @@ int main(int argc, char** argv) {
       "--no-exact-recheck", [&](std::int64_t) { options.exact_recheck = false; },
       "in the floating modes, leave rows undecided within rounding as they are instead of re-deciding them in exact "
       "arithmetic (done by default on instances of at most 200 states and 20000 supported chunks)");
+  algorithms_cli::register_options(app, options.algorithms);
   // The reader's limits, each with its default (docs/input-format.md, "Limits").
   auto& limits = options.limits;
   auto limit = [&](const char* name, std::uint64_t& field, const char* what) {
