@@ -1,0 +1,101 @@
+// olc_check --algorithms end to end: the JSON table on the bundled examples
+// (values derived by hand in tests/solvers/test_algorithms.cpp and
+// docs/algorithms.md), and the options' errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+struct Run {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Run run_olc_check(const std::string& args) {
+  auto dir = std::filesystem::temp_directory_path() / ("olc_check_algorithms_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::string command =
+      std::string(OLC_CHECK_BINARY) + " " + args + " > " + (dir / "out").string() + " 2> " + (dir / "err").string();
+  int status = std::system(command.c_str());
+  return {WEXITSTATUS(status), slurp(dir / "out"), slurp(dir / "err")};
+}
+
+std::string example(const std::string& name) { return std::string(OLC_SOURCE_DIR) + "/examples/" + name; }
+
+const nlohmann::json& algorithm(const nlohmann::json& report, const std::string& name) {
+  for (const auto& a : report["algorithms"])
+    if (a["name"] == name) return a;
+  throw std::runtime_error("no algorithm " + name);
+}
+
+}  // namespace
+
+TEST(OlcCheckAlgorithms, JsonTableOnTheExample) {
+  auto run = run_olc_check("--algorithms --json " + example("algorithms_dqc_wins.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto report = nlohmann::json::parse(run.out);
+  EXPECT_EQ(report["format"], "olc-algorithms/1");
+  EXPECT_EQ(report["algorithms"].size(), 6u);
+  const auto& x_qc = algorithm(report, "QC")["states"]["X"];
+  EXPECT_EQ(x_qc["nominal"], "18/25");
+  EXPECT_EQ(x_qc["true"], "9/20");
+  EXPECT_EQ(x_qc["gap"], "9/20");
+  EXPECT_EQ(x_qc["policy"][0]["chunk"], (nlohmann::json{"u", "g"}));
+  const auto& x_dqc = algorithm(report, "DQC")["states"]["X"];
+  EXPECT_EQ(x_dqc["true"], "9/10");
+  EXPECT_EQ(x_dqc["gap"], "0");
+  EXPECT_EQ(algorithm(report, "NS")["states"]["X"]["true"], "27/40");
+}
+
+TEST(OlcCheckAlgorithms, FiniteNListsTheLaw) {
+  auto run = run_olc_check("--algorithms --json --kappa-d 9/10 --kappa-b 0.7 --best-of 2 " +
+                           example("algorithms_dqc_wins.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto x = algorithm(nlohmann::json::parse(run.out), "DQC")["states"]["X"];
+  EXPECT_EQ(x["nominal"], "387/560");
+  EXPECT_EQ(x["true"], "3861/5120");
+  EXPECT_EQ(x["policy"][0]["probability"], "3/4");
+}
+
+TEST(OlcCheckAlgorithms, AnAlgorithmThatDoesNotExistIsListed) {
+  auto run = run_olc_check("--algorithms --json --h-a 2 --n-step 1 " + example("algorithms_dqc_wins.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto report = nlohmann::json::parse(run.out);
+  const auto& qc_ns = algorithm(report, "QC-NS");
+  EXPECT_NE(qc_ns["not_evaluated"].get<std::string>().find("n >= h_a"), std::string::npos);
+}
+
+TEST(OlcCheckAlgorithms, BadOptionsExitTwoPrintingNothing) {
+  for (const char* options : {"--algorithms --h-a 3", "--algorithms --kappa-d 0", "--algorithms --kappa-b 3/2",
+                              "--algorithms --best-of 0", "--kappa-d 1/2"}) {
+    auto run = run_olc_check(std::string(options) + " " + example("algorithms_dqc_wins.json"));
+    EXPECT_EQ(run.exit_code, 2) << options;
+    EXPECT_EQ(run.out, "") << options;
+    EXPECT_NE(run.err, "") << options;
+  }
+}
+
+TEST(OlcCheckAlgorithms, ReadableTableAndFloatingModes) {
+  auto run = run_olc_check("--algorithms " + example("algorithms_dqc_loses.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("DQC-naive"), std::string::npos);
+  EXPECT_NE(run.out.find("QC-NS"), std::string::npos);
+  auto floating = run_olc_check("--algorithms --json --scalar double " + example("algorithms_dqc_loses.json"));
+  ASSERT_EQ(floating.exit_code, 0) << floating.err;
+  auto x = algorithm(nlohmann::json::parse(floating.out), "QC")["states"]["X"];
+  EXPECT_NEAR(x["true"].get<double>(), 0.9, 1e-12);
+}
