@@ -35,15 +35,6 @@ inline std::optional<Rational> parse_kappa(const std::string& text) {
   return k;
 }
 
-// N = infinity is 0 in AlgorithmParameters::best_of.
-inline std::optional<std::uint64_t> parse_best_of(const std::string& text) {
-  if (text == "inf" || text == "infinity") return 0;
-  if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
-  const auto n = std::stoull(text);
-  if (n < 1 || n > 100000) return std::nullopt;
-  return n;
-}
-
 inline void register_options(CLI::App& app, Options& options) {
   auto* flag = app.add_flag("--algorithms", options.enabled,
                             "print the paper's algorithms (QC, DQC, DQC-naive, NS, OS, QC-NS) at their exact tabular "

@@ -20,6 +20,7 @@
 #include "mdp/out_of_memory.hpp"
 #include "mdp/text.hpp"
 #include "olc/version.hpp"
+#include "reports/algorithm_sweep.hpp"
 #include "reports/index.hpp"
 #include "reports/plot.hpp"
 #include "reports/sweep.hpp"
@@ -124,6 +125,8 @@ struct Options {
   std::string out_dir = "reports/sweeps";
   bool list = false;
   bool quiet = false;
+  std::string instance;  // --instance: the algorithms over --vary (reports/algorithm_sweep.hpp)
+  std::vector<std::string> vary;
 };
 
 Plan make_plan(const Sweep& sweep, const Options& o) {
@@ -318,6 +321,19 @@ int run(const Options& given) {
   o.max_rows = parse_count(o.max_rows_text, "--max-rows", std::numeric_limits<std::uint64_t>::max());
   if (!o.seed_text.empty())
     o.seed = parse_count(o.seed_text, "--seed", static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()));
+  if (!o.instance.empty()) {
+    if (!o.label.empty() || !o.grid.empty() || o.all || !o.replot.empty() || !o.random_text.empty())
+      throw Usage("--instance sweeps the algorithms over --vary: give no label, --grid, --random, --all or --replot");
+    try {
+      auto result = run_algorithm_sweep(o.instance, o.vary, o.output, o.plot, o.max_rows);
+      std::cerr << "algorithms on " << o.instance << ": " << result.rows << " rows (" << result.skipped
+                << " points with h_a > h skipped)\n";
+    } catch (const AlgorithmSweepUsage& e) {
+      throw Usage(e.what());
+    }
+    return 0;
+  }
+  if (!o.vary.empty()) throw Usage("--vary needs --instance FILE");
   if (o.list) {
     list_sweeps();
     return 0;
@@ -392,7 +408,8 @@ int main(int argc, char** argv) {
       "  olc_sweep --list\n"
       "  olc_sweep thm:bcvbiastight --grid h=2,3 gamma=9/10 delta=0:1/2:1/20 -o bias.csv --plot\n"
       "  olc_sweep thm:suboptact --random 200 --seed 7 --states 2:6 -o subopt.csv --plot\n"
-      "  olc_sweep --all --out reports/sweeps",
+      "  olc_sweep --all --out reports/sweeps\n"
+      "  olc_sweep --instance examples/algorithms_dqc_wins.json --vary h=1:4 h_a=1,2 -o algorithms.csv --plot",
       "olc_sweep"};
   app.set_version_flag("--version", "olc_sweep " OLC_VERSION_STRING);
   app.add_option("label", o.label, "the result's label in the paper, e.g. thm:bcvbias (see --list)");
@@ -413,6 +430,14 @@ int main(int argc, char** argv) {
   app.add_option("--replot", o.replot, "plot an existing CSV of LABEL (e.g. an interrupted run) instead of sweeping");
   app.add_flag("--all", o.all, "run every default sweep, plot each, and write DIR/index.md");
   app.add_option("--out", o.out_dir, "--all: the output directory (default: reports/sweeps)");
+  app.add_option("--instance", o.instance,
+                 "sweep the paper's algorithms (QC, DQC, DQC-naive, NS, OS, QC-NS) on this olc-mdp/1 instance over "
+                 "--vary: per point each algorithm's nominal and true value (expected under P_D(s_t)), V* and the "
+                 "theory's constants (docs/algorithms.md)");
+  app.add_option("--vary", o.vary,
+                 "with --instance: NAME=lo:hi or NAME=v1,v2,... for NAME in h, h_a, n (whole numbers), kappa_d, "
+                 "kappa_b (exact, in (0, 1]) and N (1 to 100000 or inf); unset: the instance's h and n, h_a = 1, "
+                 "kappas 1, N = inf");
   app.add_flag("--list", o.list, "list the results with a sweep, their parameters and defaults");
   app.add_flag("-q,--quiet", o.quiet, "no progress on standard error (shown only when it is a terminal)");
   try {

@@ -71,6 +71,15 @@ struct AlgorithmParameters {
   std::uint64_t max_chunks = 1000000;
 };
 
+// N of best-of-N as written: 1 to 100000, or "inf" (0 in best_of).
+inline std::optional<std::uint64_t> parse_best_of(const std::string& text) {
+  if (text == "inf" || text == "infinity") return 0;
+  if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  const auto n = std::stoull(text);
+  if (n < 1 || n > 100000) return std::nullopt;
+  return n;
+}
+
 // Lengths: the critic conditions on a_{t:t+critic}, its target is the
 // backup-step return; the policy picks a_{t:t+policy} and executes the
 // first `executed` actions of it.
