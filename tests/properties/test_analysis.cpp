@@ -71,11 +71,24 @@ TEST(TheoremPanel, RewardsOutsideTheUnitIntervalAreRescaled) {
   EXPECT_TRUE(b.scale.rescaled);
   EXPECT_EQ(b.scale.offset, Rational(-2));
   EXPECT_EQ(b.scale.range, Rational(3));
-  for (const auto& label : {"thm:bcvbias", "thm:suboptact"}) {
-    // 3r - 2 rescales back to r itself, so bounds and gaps scale by exactly 3.
-    EXPECT_EQ(row(b, label).main().bound, Rational(3) * row(a, label).main().bound) << label;
-    EXPECT_EQ(row(b, label).main().actual.hi, Rational(3) * row(a, label).main().actual.hi) << label;
-  }
+  // 3r - 2 rescales back to r itself, so bounds and gaps are 3 times the
+  // fork's, by hand (gamma = 9/10, h = 2, eps = 1/2, strong eps = 1/2):
+  // thm:bcvbias: 900/119 (above) and |V_ac - Vhat_ac| = 45/19 - 225/152 = 135/152;
+  // thm:suboptact: eps gamma/(1-gamma) (2/(1-(1-2eps)gamma^2) + 1/(1-(1-eps)gamma^2))
+  //   = (9/2)(2 + 200/119) = 1971/119. Its gap V* - V+_ac is 0: both tied
+  //   chunks of pi+_ac end in u, which at s_{t+1} is the optimal action, so
+  //   V+_ac(A) = gamma (5/8) / (1 - gamma^2) = 225/76 = V*(A).
+  EXPECT_EQ(row(a, "thm:bcvbias").main().bound, Rational(900, 119));
+  EXPECT_EQ(row(b, "thm:bcvbias").main().bound, Rational(2700, 119));
+  EXPECT_EQ(row(a, "thm:bcvbias").main().actual.hi, Rational(135, 152));
+  EXPECT_EQ(row(b, "thm:bcvbias").main().actual.hi, Rational(405, 152));
+  EXPECT_EQ(row(a, "thm:suboptact").main().bound, Rational(1971, 119));
+  EXPECT_EQ(row(b, "thm:suboptact").main().bound, Rational(5913, 119));
+  EXPECT_EQ(row(b, "thm:suboptact").main().actual.hi, Rational(0));
+  EXPECT_EQ(a.optimal.V[0], Rational(225, 76));
+  EXPECT_EQ(b.optimal.V[0], Rational(3 * 225, 76) - Rational(2) / (1 - Rational(9, 10)));
+  for (const auto& label : {"thm:bcvbias", "thm:suboptact"})
+    EXPECT_EQ(row(b, label).verdict, row(a, label).verdict) << label;
 }
 
 // Ties that matter: A --u--> {B, C} half each, A --v--> {B: 1/4, C: 3/4};
