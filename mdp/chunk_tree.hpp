@@ -20,7 +20,9 @@ struct ChunkLeaf {
   // joint[k](x) = P_D(s_{t+k} = x, a_{t:t+h} | s_t) for k = 0..h: conditioned
   // on the whole chunk (def:olc, eq:strongoc) once divided by `probability`.
   std::vector<StateDistribution<S>> joint;
-  // rollout[k] = T(s_{t+k} | s_t, a_{t:t+k}): the chunk executed blind.
+  // rollout[k] = T(s_{t+k} | s_t, a_{t:t+k}): the chunk executed blind, up to
+  // the first step whose action is unavailable where it is played (h + 1
+  // entries when the chunk executes blind; see require_blind).
   std::vector<StateDistribution<S>> rollout;
 };
 
@@ -161,6 +163,11 @@ struct ChunkWalker {
       } else {
         S p(0);
         if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+          // The component's data is its chunks executed blind.
+          if (leaf.rollout.size() != static_cast<std::size_t>(h) + 1) {
+            const int k = static_cast<int>(leaf.rollout.size()) - 1;
+            step_blind(mdp, leaf.rollout.back(), leaf.actions[static_cast<std::size_t>(k)], c, start, k, true);
+          }
           for (int i : f.members)
             p += o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)].probability;
           for (int k = 0; k <= h; ++k)
@@ -193,15 +200,32 @@ struct ChunkWalker {
     for (int a : next_actions(frontier, k)) {
       auto child = extend(frontier, k, a);
       leaf.actions.push_back(a);
-      leaf.rollout.push_back(step_blind(mdp, leaf.rollout.back(), a, blind_chunk, start, k));
+      // Qhat+_ac needs P_D alone: a chunk that cannot execute blind is still
+      // visited, with its rollout cut where blind execution fails.
+      bool blind = leaf.rollout.size() == static_cast<std::size_t>(k) + 1;
+      if (blind)
+        for (const auto& [x, p] : leaf.rollout.back())
+          if (!mdp.available(x, a)) blind = false;
+      if (blind) leaf.rollout.push_back(step_blind(mdp, leaf.rollout.back(), a, blind_chunk, start, k));
       walk(child, leaf, visit);
-      leaf.rollout.pop_back();
+      if (blind) leaf.rollout.pop_back();
       leaf.actions.pop_back();
     }
   }
 };
 
 }  // namespace detail
+
+// Throws UndefinedQuantity (P°_D is undefined) unless the leaf's chunk
+// executes blind, i.e. its rollout is complete.
+template <class S>
+void require_blind(const Mdp<S>& mdp, const DataDistribution<S>& data, const ChunkLeaf<S>& leaf, int h) {
+  if (leaf.rollout.size() == static_cast<std::size_t>(h) + 1) return;
+  const int k = static_cast<int>(leaf.rollout.size()) - 1;
+  const detail::ChunkWalker<S> walker{mdp, data, leaf.start, h};
+  detail::step_blind(mdp, leaf.rollout.back(), leaf.actions[static_cast<std::size_t>(k)], walker.blind_chunk,
+                     leaf.start, k);
+}
 
 // Calls visit(const ChunkLeaf&) for every chunk in supp(P_D(a_{t:t+h} | s_t)).
 template <class S, class Visit>

@@ -56,6 +56,7 @@ void strong_chunk_terms_at(const Mdp<S>& mdp, const DataDistribution<S>& data, i
   at.strong_eps = at.weak_eps;
   at.strong_step = at.weak_step;
   for_each_supported_chunk(mdp, data, start, h, [&](const ChunkLeaf<S>& leaf) {
+    require_blind(mdp, data, leaf, h);
     for (int k = 1; k <= h; ++k) {
       S tv = total_variation(leaf.rollout[static_cast<std::size_t>(k)],
                              scaled(leaf.joint[static_cast<std::size_t>(k)], S(1) / leaf.probability));

@@ -48,16 +48,15 @@ struct Comparison {
   }
   void fail(const std::string& what) { errors.push_back(what); }
   // The product's `compute` must throw UndefinedQuantity exactly when the
-  // reference says the quantity does not exist (either way when
-  // `may_refuse`); where both compute it, `compare` gets the product's value.
+  // reference says the quantity does not exist; where both compute it,
+  // `compare` gets the product's value.
   template <class Compute, class Compare>
-  bool attempt(const std::string& what, bool defined, Compute compute, Compare compare, bool may_refuse = false) {
+  bool attempt(const std::string& what, bool defined, Compute compute, Compare compare) {
     std::optional<decltype(compute())> value;
     try {
       value.emplace(compute());
     } catch (const UndefinedQuantity& e) {
-      if (defined && !may_refuse)
-        fail(what + ": the product says undefined (" + e.what() + "), the reference computes it");
+      if (defined) fail(what + ": the product says undefined (" + e.what() + "), the reference computes it");
       return false;
     }
     if (!defined) {
@@ -104,13 +103,13 @@ std::vector<T> sorted(std::vector<T> v) {
 
 // What an instance exercised, for the per-representation counts.
 struct Tally {
-  int compared = 0, skipped = 0, closed = 0, open_loop_undefined = 0, chunked_refused = 0, uncovered = 0, ties = 0,
-      olc_positive = 0, failed = 0;
+  int compared = 0, skipped = 0, closed = 0, open_loop_undefined = 0, chunked_without_open_loop = 0, uncovered = 0,
+      ties = 0, olc_positive = 0, failed = 0;
   void print(const std::string& name) const {
     std::cout << "[reference] " << name << ": " << compared << " compared (" << closed << " closed, " << olc_positive
               << " with weak eps_h > 0, " << ties << " with tied pi+_ac, " << uncovered << " with uncovered states, "
-              << open_loop_undefined << " with P°_D undefined, " << chunked_refused << " of them without Qhat+_ac), "
-              << skipped << " skipped\n";
+              << open_loop_undefined << " with P°_D undefined, " << chunked_without_open_loop
+              << " of them with Qhat+_ac compared), " << skipped << " skipped\n";
   }
 };
 
@@ -203,10 +202,8 @@ void compare_instance(Comparison& c, Tally& tally, const Instance<Q>& instance, 
             static_cast<int>(ref.chunks.at(s).size()), "supported chunks at " + std::to_string(s));
 
   // Qhat+_ac, pi+_ac, V+_ac, V-bullet (eq:acp, thm:suboptdqc). Qhat+_ac
-  // needs P_D alone, but the product's chunk walker rolls every supported
-  // chunk out blind, so it refuses where P°_D is undefined: accepted there
-  // (and counted), compared everywhere else.
-  const bool refused = !c.attempt(
+  // needs P_D alone, so it exists where P°_D does not (counted).
+  const bool chunked = c.attempt(
       "Qhat+_ac", ref.chunked_defined, [&] { return chunked_fixed_point(mdp, instance.data, h); },
       [&](ChunkedFixedPoint<Q>& fp) {
         for (const auto& [s, rows] : ref.chunks) {
@@ -230,9 +227,8 @@ void compare_instance(Comparison& c, Tally& tally, const Instance<Q>& instance, 
               if (!ref.v_plus_ac->uncovered.empty()) ++tally.uncovered;
             });
         compare_executed(c, closed_loop_value(mdp, first_actions(fp.best)), *ref.v_bullet, "V-bullet");
-      },
-      !ref.open_loop_defined);
-  if (refused && ref.chunked_defined) ++tally.chunked_refused;
+      });
+  if (chunked && !ref.open_loop_defined) ++tally.chunked_without_open_loop;
 
   // V*_ac, unpruned over every chunk of A^h (corollary:vb).
   c.attempt(
@@ -375,6 +371,7 @@ TEST(Reference, SparseRecordedAndComponents) {
     EXPECT_GE(tally.compared, kMinimum) << reference::recorded_name(kind);
     EXPECT_GE(tally.closed, kMinimum * 3 / 4) << reference::recorded_name(kind);
     EXPECT_GE(tally.open_loop_undefined, 20) << reference::recorded_name(kind);
+    EXPECT_GE(tally.chunked_without_open_loop, 50) << reference::recorded_name(kind);
     EXPECT_GE(tally.ties, 20) << reference::recorded_name(kind);
     if (kind != reference::RecordedKind::components) {
       EXPECT_GE(tally.uncovered, 10) << reference::recorded_name(kind);
