@@ -216,6 +216,11 @@ TEST(OlcCheckNotEvaluated, OpenLoopExecutionHitsAnUnavailableAction) {
   EXPECT_EQ(report["theorems"]["thm:bcvbias"]["verdict"], "not_evaluated");
   EXPECT_EQ(report["per_state"]["s"]["V_star"], "0");  // what does exist is computed
   EXPECT_TRUE(report["per_state"]["s"].contains("Vhat_ac"));
+  // Qhat+_ac needs P_D alone: Vhat+_ac and V-bullet exist. Both chunks tie
+  // (no reward), and (a, b) cannot be executed blind, so V+_ac does not.
+  EXPECT_FALSE(report["not_evaluated"].contains("Vhat+_ac")) << report["not_evaluated"];
+  EXPECT_FALSE(report["not_evaluated"].contains("V-bullet")) << report["not_evaluated"];
+  EXPECT_TRUE(report["not_evaluated"].contains("V+_ac")) << report["not_evaluated"];
 }
 
 TEST(OlcCheckErrors, ChunkLimitNamesTheOption) {

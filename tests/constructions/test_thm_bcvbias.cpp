@@ -159,6 +159,7 @@ TEST(BcvbiasBound, HillClimbFindsNoViolation) {
     record.add(result.best, name);
   }
   record.report();
+  EXPECT_GE(record.in_scope, record.seen / 4) << "climbs that leave the scope test little";
   EXPECT_LE(record.max_ratio, 1.0);
 }
 

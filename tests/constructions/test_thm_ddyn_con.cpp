@@ -146,6 +146,7 @@ TEST(DdynConBound, HillClimbFindsNoViolation) {
     record.add(result.best, name);
   }
   record.report();
+  EXPECT_GE(record.in_scope, record.seen / 4) << "climbs that leave the scope test little";
   EXPECT_LE(record.max_ratio, 2.0 / 3.0);
 }
 

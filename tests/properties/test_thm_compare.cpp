@@ -114,25 +114,9 @@ TEST(Compare, SteeredRandomInstances) {
 }
 
 TEST(Compare, HillClimbOnRatio) {
-  std::vector<std::pair<double, std::uint64_t>> scan;
-  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
-    auto r = evaluate(steered_instance(seed, options_for(1)), "scan");
-    if (r.in_scope) scan.push_back({r.ratio, seed});
-  }
-  std::sort(scan.rbegin(), scan.rend());
-  double best = -1e300;
-  for (std::size_t i = 0; i < 3 && i < scan.size(); ++i) {
-    auto [x, score] = hill_climb(
-        steered_instance(scan[i].second, options_for(1)),
-        [](const SteeredInstance& y) -> std::optional<double> {
-          auto r = evaluate(y, "hill climb");
-          if (!r.in_scope) return std::nullopt;
-          return r.ratio;
-        },
-        80, i + 1);
-    best = std::max(best, score);
-  }
-  std::cout << "[thm:compare] hill-climbing: largest ratio " << best << "\n";
+  climb_on_ratio(
+      "thm:compare", [](const SteeredInstance& y, const std::string& what) { return evaluate(y, what); },
+      options_for(1));
 }
 
 // F3: the statement's hypotheses (D strongly eps-OLC, delta_n-sub-optimal,

@@ -203,7 +203,7 @@ TEST(ThmOptvar, RandomInstances) {
 // mutation when the instance stays in scope and actual/corrected grows.
 TEST(ThmOptvar, HillClimbCorrectedBound) {
   double best_overall = 0;
-  int evaluations = 0;
+  int evaluations = 0, in_scope = 0, climbs = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     std::mt19937_64 rng(seed * 104729);
     auto instance = test::optvar_random_instance(seed + 5000, true);
@@ -212,6 +212,7 @@ TEST(ThmOptvar, HillClimbCorrectedBound) {
       try {
         auto m = test::measure_optvar(in);
         if (!m.in_scope()) return std::nullopt;
+        ++in_scope;
         EXPECT_LE(m.worst_gap, m.corrected) << "hill-climb seed " << seed;
         return m.corrected > 0 ? to_double(m.worst_gap / m.corrected) : 0.0;
       } catch (const ChunkLimitError&) {
@@ -220,6 +221,7 @@ TEST(ThmOptvar, HillClimbCorrectedBound) {
     };
     auto current = score(instance);
     if (!current) continue;
+    ++climbs;
     for (int step = 0; step < 25; ++step) {
       auto next = instance;
       auto& mdp = next.mdp;
@@ -243,8 +245,12 @@ TEST(ThmOptvar, HillClimbCorrectedBound) {
     }
     best_overall = std::max(best_overall, *current);
   }
-  std::cout << "[thm:optvar] hill-climb: " << evaluations << " evaluations, largest actual/corrected " << best_overall
-            << "\n";
+  std::cout << "[thm:optvar] hill-climb: " << climbs << " climbs, " << in_scope << " of " << evaluations
+            << " evaluations in scope, largest actual/corrected " << best_overall << "\n";
+  ::testing::Test::RecordProperty("largest_ratio", std::to_string(best_overall));
+  EXPECT_GE(climbs, 8);
+  EXPECT_GE(in_scope, 100);
+  EXPECT_LE(best_overall, 1.0);
 }
 
 // The tightness construction with its internals varied independently of the

@@ -129,7 +129,7 @@ TEST(ThmSsfBound, RandomInstances) {
 // actual/bound grows.
 TEST(ThmSsfBound, HillClimb) {
   double best = 0;
-  int evaluations = 0;
+  int evaluations = 0, in_scope = 0, climbs = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     std::mt19937_64 rng(seed * 7777);
     auto instance = ssf_random_instance(seed + 9000);
@@ -137,11 +137,13 @@ TEST(ThmSsfBound, HillClimb) {
       ++evaluations;
       auto m = measure_ssf(in);
       if (!m.in_scope) return std::nullopt;
+      ++in_scope;
       EXPECT_LE(m.worst_gap, m.bound) << "hill-climb seed " << seed;
       return m.bound > 0 ? to_double(m.worst_gap / m.bound) : 0.0;
     };
     auto current = score(instance);
     if (!current) continue;
+    ++climbs;
     for (int step = 0; step < 25; ++step) {
       auto next = instance;
       auto& mdp = next.mdp;
@@ -170,7 +172,12 @@ TEST(ThmSsfBound, HillClimb) {
     }
     best = std::max(best, *current);
   }
-  std::cout << "[thm:ssf-bound] hill-climb: " << evaluations << " evaluations, largest actual/bound " << best << "\n";
+  std::cout << "[thm:ssf-bound] hill-climb: " << climbs << " climbs, " << in_scope << " of " << evaluations
+            << " evaluations in scope, largest actual/bound " << best << "\n";
+  ::testing::Test::RecordProperty("largest_ratio", std::to_string(best));
+  EXPECT_GE(climbs, 8);
+  EXPECT_GE(in_scope, 100);
+  EXPECT_LE(best, 1.0);
 }
 
 namespace {

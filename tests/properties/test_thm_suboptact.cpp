@@ -77,25 +77,9 @@ TEST(Suboptact, SteeredRandomInstances) {
 
 // Hill-climbing on (V* - V+_ac)/bound from the best instances of a quick scan.
 TEST(Suboptact, HillClimbOnRatio) {
-  std::vector<std::pair<double, std::uint64_t>> scan;
-  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
-    auto r = evaluate(steered_instance(seed, options_for(1)), "scan");
-    if (r.in_scope) scan.push_back({r.ratio, seed});
-  }
-  std::sort(scan.rbegin(), scan.rend());
-  double best = 0;
-  for (std::size_t i = 0; i < 3 && i < scan.size(); ++i) {
-    auto [x, score] = hill_climb(
-        steered_instance(scan[i].second, options_for(1)),
-        [](const SteeredInstance& y) -> std::optional<double> {
-          auto r = evaluate(y, "hill climb");
-          if (!r.in_scope) return std::nullopt;
-          return r.ratio;
-        },
-        80, i + 1);
-    best = std::max(best, score);
-  }
-  std::cout << "[thm:suboptact] hill-climbing: largest ratio " << best << "\n";
+  climb_on_ratio(
+      "thm:suboptact", [](const SteeredInstance& y, const std::string& what) { return evaluate(y, what); },
+      options_for(1));
 }
 
 // Hill-climbing on the construction's internals, each moved independently.

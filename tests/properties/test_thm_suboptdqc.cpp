@@ -89,29 +89,14 @@ TEST(Suboptdqc, SteeredRandomInstances) {
             << " break the bound for the worst continuation); largest (V* - V-bullet)/bound = " << best << " (seed "
             << best_seed << ")\n";
   EXPECT_GE(in_scope, 1000);
+  // The corrected statement was checked: at least one state of supp(P_D*(s_t)) per instance in scope.
+  EXPECT_GE(corrected, in_scope);
 }
 
 TEST(Suboptdqc, HillClimbOnRatio) {
-  // Start from the best of a quick scan.
-  std::vector<std::pair<double, std::uint64_t>> scan;
-  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
-    auto r = evaluate(steered_instance(seed, options_for(1)), "scan");
-    if (r.in_scope) scan.push_back({r.ratio, seed});
-  }
-  std::sort(scan.rbegin(), scan.rend());
-  double best = 0;
-  for (std::size_t i = 0; i < 3 && i < scan.size(); ++i) {
-    auto [x, score] = hill_climb(
-        steered_instance(scan[i].second, options_for(1)),
-        [](const SteeredInstance& y) -> std::optional<double> {
-          auto r = evaluate(y, "hill climb");
-          if (!r.in_scope) return std::nullopt;
-          return r.ratio;
-        },
-        80, i + 1);
-    best = std::max(best, score);
-  }
-  std::cout << "[thm:suboptdqc] hill-climbing: largest ratio " << best << "\n";
+  climb_on_ratio(
+      "thm:suboptdqc", [](const SteeredInstance& y, const std::string& what) { return evaluate(y, what); },
+      options_for(1));
 }
 
 // On the tightness construction (whose closed-loop execution leaves the data

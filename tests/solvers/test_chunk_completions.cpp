@@ -177,7 +177,7 @@ Mdp<Rational> random_mdp(std::mt19937_64& rng, int& h) {
 // V+_ac-style chunk policies (some states covered, with ties) and V*_ac
 // (every state free): the product's extremes equal the brute force exactly.
 TEST(ChunkCompletions, AgreeWithBruteForceOverEveryCompletion) {
-  int compared = 0, with_free_states = 0, undefined = 0;
+  int compared = 0, with_free_states = 0, undefined = 0, star_compared = 0;
   for (std::uint64_t seed = 0; seed < 420; ++seed) {
     std::mt19937_64 rng(seed);
     int h = 1;
@@ -208,12 +208,14 @@ TEST(ChunkCompletions, AgreeWithBruteForceOverEveryCompletion) {
       continue;
     }
     auto v_star_ac = optimal_chunk_value(mdp, h);
+    ++star_compared;
     for (int s = 0; s < mdp.num_states(); ++s)
       EXPECT_EQ(v_star_ac.V[static_cast<std::size_t>(s)], free_everywhere.hi[static_cast<std::size_t>(s)])
           << "seed " << seed;
   }
   EXPECT_GE(compared, 300);
   EXPECT_GE(with_free_states, 200);
-  std::cout << "[completions] " << compared << " instances compared (" << with_free_states << " with free states), "
-            << undefined << " with a state where no chunk runs blind\n";
+  EXPECT_GE(star_compared, 250);
+  std::cout << "[completions] " << compared << " instances compared (" << with_free_states << " with free states, "
+            << star_compared << " with V*_ac), " << undefined << " with a state where no chunk runs blind\n";
 }

@@ -3,8 +3,14 @@
 // from the new Q*, and hill-climb on a score (actual / bound).
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <functional>
+#include <iostream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "support/chunked_random.hpp"
 
@@ -101,6 +107,45 @@ inline std::pair<SteeredInstance, double> hill_climb(
     }
   }
   return {x, best};
+}
+
+// What a hill-climb test claims, asserted: from the best `climbs` in-scope
+// instances of a scan of 150 seeds (at least that many in scope), each climb
+// of `steps` mutations scores at least its start; the bound holds on every
+// instance visited (`evaluate` asserts it), so the largest actual/bound ratio
+// is at most 1; it is printed and recorded as the test property
+// largest_ratio. `evaluate(instance, what)` returns .in_scope and .ratio.
+template <class Evaluate>
+void climb_on_ratio(const char* label, Evaluate evaluate, const SteeredOptions& options, int climbs = 3,
+                    int steps = 80) {
+  std::vector<std::pair<double, std::uint64_t>> scan;
+  for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+    auto r = evaluate(steered_instance(seed, options), "scan seed " + std::to_string(seed));
+    if (r.in_scope) scan.push_back({r.ratio, seed});
+  }
+  ASSERT_GE(scan.size(), static_cast<std::size_t>(climbs)) << label << ": in-scope starting points of 150 seeds";
+  std::sort(scan.rbegin(), scan.rend());
+  double best = -1e300;
+  int in_scope = 0, evaluated = 0;
+  for (int i = 0; i < climbs; ++i) {
+    auto [x, score] = hill_climb(
+        steered_instance(scan[static_cast<std::size_t>(i)].second, options),
+        [&](const SteeredInstance& y) -> std::optional<double> {
+          ++evaluated;
+          auto r = evaluate(y, std::string(label) + " hill climb " + std::to_string(i));
+          if (!r.in_scope) return std::nullopt;
+          ++in_scope;
+          return r.ratio;
+        },
+        steps, static_cast<std::uint64_t>(i) + 1);
+    EXPECT_GE(score, scan[static_cast<std::size_t>(i)].first) << label << " climb " << i;
+    best = std::max(best, score);
+  }
+  std::cout << "[" << label << "] hill-climbing: " << in_scope << " of " << evaluated
+            << " instances visited in scope, largest ratio " << best << "\n";
+  ::testing::Test::RecordProperty("largest_ratio", std::to_string(best));
+  EXPECT_GE(in_scope, climbs * steps / 4) << label << ": climbs that leave the scope test little";
+  EXPECT_LE(best, 1.0) << label;
 }
 
 }  // namespace olc::test::chunked
