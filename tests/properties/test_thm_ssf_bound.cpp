@@ -122,6 +122,7 @@ TEST(ThmSsfBound, RandomInstances) {
             << 100.0 * in_scope / instances << "%), alpha > 0 on " << positive_alpha << "; largest actual/bound "
             << ratio << "\n";
   EXPECT_GE(in_scope, 1000);
+  EXPECT_GE(positive_alpha, 500);  // the alpha term is exercised, not only theta
 }
 
 // Local search for a violation: mutate a reward, a transition row, D*'s

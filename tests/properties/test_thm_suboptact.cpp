@@ -104,6 +104,7 @@ TEST(Suboptact, HillClimbOnConstructionInternals) {
     in.star_split = p.v[11];
     return constructions::thm_suboptactight<R>(q, gamma, eps, c1, c2, eps / 4, c4, R(1, 2), in);
   };
+  int in_scope = 0;
   auto score = [&](const Point& p) -> std::optional<double> {
     for (std::size_t i = 0; i < p.v.size(); ++i) {
       const bool closed_ok = i >= 9 && i <= 10;  // rewards may reach 0 and 1
@@ -113,6 +114,7 @@ TEST(Suboptact, HillClimbOnConstructionInternals) {
     auto opt = optimal_values(instance.mdp);
     auto r = evaluate(instance, *instance.data_star, opt, "internals climb");
     if (!r.in_scope) return std::nullopt;
+    ++in_scope;
     return r.ratio;
   };
   std::mt19937_64 rng(5);
@@ -121,6 +123,7 @@ TEST(Suboptact, HillClimbOnConstructionInternals) {
     Point x{h,
             {R(1, 2), R(1, 10), R(1, 2), R(1, 2), R(1, 2), R(1, 2), R(1, 2), R(1, 2), R(1, 2), R(1, 2), R(0), R(1, 2)}};
     double current = score(x).value_or(-1);
+    EXPECT_GE(current, 0) << "the climb's start (h = " << h << ") is in scope";
     for (int step = 0; step < 300; ++step) {
       Point y = x;
       auto i = std::uniform_int_distribution<std::size_t>(0, y.v.size() - 1)(rng);
@@ -130,7 +133,11 @@ TEST(Suboptact, HillClimbOnConstructionInternals) {
     }
     best = std::max(best, current);
   }
-  std::cout << "[thm:suboptact] hill-climbing on construction internals: largest ratio " << best << "\n";
+  std::cout << "[thm:suboptact] hill-climbing on construction internals: " << in_scope
+            << " points in scope, largest ratio " << best << "\n";
+  ::testing::Test::RecordProperty("largest_ratio", std::to_string(best));
+  EXPECT_GE(in_scope, 50);
+  EXPECT_LE(best, 1.0);
 }
 
 // The tightness construction with every internal quantity drawn

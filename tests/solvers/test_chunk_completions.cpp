@@ -215,7 +215,7 @@ TEST(ChunkCompletions, AgreeWithBruteForceOverEveryCompletion) {
   }
   EXPECT_GE(compared, 300);
   EXPECT_GE(with_free_states, 200);
-  EXPECT_GE(star_compared, 250);
+  EXPECT_GE(star_compared, 350);
   std::cout << "[completions] " << compared << " instances compared (" << with_free_states << " with free states, "
             << star_compared << " with V*_ac), " << undefined << " with a state where no chunk runs blind\n";
 }
