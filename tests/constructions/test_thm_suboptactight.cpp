@@ -363,7 +363,6 @@ Instance<R> bundled_instance() {
 // examples/thm_suboptactight.json is this construction at h = 3, gamma = 1/2,
 // eps = 1/10, c1 = 1/40, c2 = 1/100, c3 = 1/40, c4 = 1/20, varrho = 1/2.
 TEST(SuboptactTight, BundledExampleIsTheConstruction) {
-  const std::string expected = write_instance_json(bundled_instance());
   const std::string text = test::check_bundled_example_text("thm_suboptactight", expected);
   auto read = read_instance_string(text);
   EXPECT_EQ(write_instance_json(read), expected);
