@@ -21,7 +21,6 @@
 
 #include "constructions/thm_optvartight.hpp"
 #include "mdp/json_io.hpp"
-#include "support/bundled_example.hpp"
 #include "support/optvar_checks.hpp"
 
 using namespace olc;
@@ -152,10 +151,16 @@ TEST(ThmOptvarTight, BundledExampleMatches) {
   p.c = Rational(1, 20);
   p.sigma = Rational(1, 64);
   const std::string rebuilt = write_instance_json(constructions::thm_optvartight(p));
-  const std::string text = test::check_bundled_example_text("thm_optvartight", rebuilt);
+  const std::string path = std::string(OLC_SOURCE_DIR) + "/examples/thm_optvartight.json";
+  if (std::getenv("OLC_WRITE_EXAMPLES")) std::ofstream(path) << rebuilt;
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), rebuilt);
   // Read back (the reader may order transition entries differently): the
   // same values as the construction.
-  auto read = read_instance_string(text);
+  auto read = read_instance_string(text.str());
   auto m = test::measure_optvar(read);
   EXPECT_EQ(m.opt.V[X] - m.bullet.lo[X], bounds::optvar(p.gamma, p.h, p.theta_local, p.theta_global) - p.sigma);
   EXPECT_EQ(m.theta_local, p.theta_local);

@@ -12,7 +12,6 @@
 #include "constructions/thm_suboptactight.hpp"
 #include "mdp/json_io.hpp"
 #include "properties/bounds.hpp"
-#include "support/bundled_example.hpp"
 #include "support/chunked_checks.hpp"
 
 using namespace olc;
@@ -354,6 +353,20 @@ TEST(SuboptactTight, ChunkMarginalsAtEveryStep) {
   }
 }
 
+// lemma:opt-comp: eps1/(1-(1-eps1) g) < eps2/(1-(1-eps2) g) for g in [0, 1),
+// 0 < eps1 < eps2 < 1 (steps 5 and 8 use it), on a grid of exact values.
+TEST(SuboptactTight, OptimalityGapComparator) {
+  int checked = 0;
+  for (int gi = 0; gi < 20; ++gi)
+    for (int a = 1; a < 20; ++a)
+      for (int b = a + 1; b < 20; ++b) {
+        const R g(gi, 20), e1(a, 20), e2(b, 20);
+        EXPECT_LT(e1 / (R(1) - (R(1) - e1) * g), e2 / (R(1) - (R(1) - e2) * g));
+        ++checked;
+      }
+  EXPECT_EQ(checked, 20 * 171);
+}
+
 Instance<R> bundled_instance() {
   SuboptactTightParameters p;
   p.h = 3;
@@ -363,8 +376,15 @@ Instance<R> bundled_instance() {
 // examples/thm_suboptactight.json is this construction at h = 3, gamma = 1/2,
 // eps = 1/10, c1 = 1/40, c2 = 1/100, c3 = 1/40, c4 = 1/20, varrho = 1/2.
 TEST(SuboptactTight, BundledExampleIsTheConstruction) {
-  const std::string text = test::check_bundled_example_text("thm_suboptactight", expected);
-  auto read = read_instance_string(text);
+  const std::string path = std::string(OLC_SOURCE_DIR) + "/examples/thm_suboptactight.json";
+  const std::string expected = write_instance_json(bundled_instance());
+  if (std::getenv("OLC_WRITE_EXAMPLES")) std::ofstream(path) << expected;
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), expected);
+  auto read = read_instance_file(path);
   EXPECT_EQ(write_instance_json(read), expected);
   auto opt = optimal_values(read.mdp);
   auto fp = chunked_fixed_point(read.mdp, read.data, read.h);

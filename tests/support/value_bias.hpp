@@ -17,7 +17,6 @@
 #include "mdp/chunk_tree.hpp"
 #include "mdp/distributions.hpp"
 #include "mdp/json_io.hpp"
-#include "support/bundled_example.hpp"
 
 namespace olc::test {
 
@@ -91,10 +90,22 @@ bool pair_support_contains(const Mdp<S>& mdp, const DataDistribution<S>& data, c
   return true;
 }
 
-// examples/<name>.json must be write_instance_json(instance), so that the
-// bundled example cannot drift from its construction.
+// examples/<name>.json must be write_instance_json(instance) (so the bundled
+// example cannot drift from its construction). With OLC_WRITE_EXAMPLES set in
+// the environment the file is (re)written instead. Returns the file's text.
 inline std::string check_bundled_example(const std::string& name, const Instance<Rational>& instance) {
-  return check_bundled_example_text(name, write_instance_json(instance));
+  const std::string path = std::string(OLC_SOURCE_DIR) + "/examples/" + name + ".json";
+  const std::string expected = write_instance_json(instance);
+  if (std::getenv("OLC_WRITE_EXAMPLES")) {
+    std::ofstream(path) << expected;
+    return expected;
+  }
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << path << " is missing (run with OLC_WRITE_EXAMPLES=1 to write it)";
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), expected) << path << " differs from its construction";
+  return text.str();
 }
 
 // Bookkeeping for a bound checked on many instances: how many were in scope
