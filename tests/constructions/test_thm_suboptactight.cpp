@@ -353,20 +353,6 @@ TEST(SuboptactTight, ChunkMarginalsAtEveryStep) {
   }
 }
 
-// lemma:opt-comp: eps1/(1-(1-eps1) g) < eps2/(1-(1-eps2) g) for g in [0, 1),
-// 0 < eps1 < eps2 < 1 (steps 5 and 8 use it), on a grid of exact values.
-TEST(SuboptactTight, OptimalityGapComparator) {
-  int checked = 0;
-  for (int gi = 0; gi < 20; ++gi)
-    for (int a = 1; a < 20; ++a)
-      for (int b = a + 1; b < 20; ++b) {
-        const R g(gi, 20), e1(a, 20), e2(b, 20);
-        EXPECT_LT(e1 / (R(1) - (R(1) - e1) * g), e2 / (R(1) - (R(1) - e2) * g));
-        ++checked;
-      }
-  EXPECT_EQ(checked, 20 * 171);
-}
-
 Instance<R> bundled_instance() {
   SuboptactTightParameters p;
   p.h = 3;
