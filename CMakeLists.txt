@@ -49,7 +49,7 @@ add_dependencies(olc_mdp olc_layering)
 target_link_libraries(olc_mdp PUBLIC Boost::headers nlohmann_json::nlohmann_json olc::mpfr olc::gmp)
 
 add_library(olc_solvers solvers/semi_mdp.cpp solvers/optimal.cpp solvers/chunk_choice.cpp solvers/executed_value.cpp
-                        solvers/chunk_values.cpp)
+                        solvers/chunk_values.cpp solvers/algorithms.cpp)
 # Eigen (dense LU over the exact scalars) is used inside solvers/semi_mdp.cpp only.
 target_link_libraries(olc_solvers PUBLIC olc_mdp PRIVATE Eigen3::Eigen)
 
