@@ -74,7 +74,7 @@ endforeach()
 set_target_properties(olc_kernel PROPERTIES EXPORT_NAME kernel)
 
 add_executable(olc_check cli/olc_check.cpp)
-target_link_libraries(olc_check PRIVATE olc_importers CLI11::CLI11)
+target_link_libraries(olc_check PRIVATE olc_kernel olc_importers CLI11::CLI11)
 
 # Importers (docs/importers.md): a library any tool can link, and olc_import.
 add_library(olc_importers mdp/import_common.cpp mdp/import_gymnasium.cpp mdp/import_mdptoolbox.cpp
