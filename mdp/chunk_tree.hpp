@@ -1,6 +1,8 @@
 // The supported action chunks of a start state, enumerated as a prefix tree:
 // each prefix's forward quantities are computed once and shared by all the
-// chunks that extend it.
+// chunks that extend it. The walks keep an explicit stack of the prefix's
+// levels (never a recursion h deep), and each level stores only its own
+// forward distribution, so memory is linear in h.
 #pragma once
 
 #include <cstdint>
@@ -42,13 +44,23 @@ int member_action(const Component<S>& c, int start, int i, int k) {
       .actions[static_cast<std::size_t>(k)];
 }
 
-// What one component knows at a node of the prefix tree.
+// What one component knows at a node of the prefix tree (at depth k).
 template <class S>
 struct ComponentFrontier {
   int component;
   S lambda;
-  std::vector<StateDistribution<S>> forward;  // Markov: alpha_k(x) = P(s_k = x, a_{0:k})
-  std::vector<int> members;                   // open-loop chunks / segments consistent with the prefix
+  StateDistribution<S> forward;  // Markov: alpha_k(x) = P(s_k = x, a_{0:k}); empty otherwise
+  std::vector<int> members;      // open-loop chunks / segments consistent with the prefix
+  int parent = -1;               // its index in the frontier one level up (alpha_{k-1} is there)
+};
+
+// One node of the prefix tree on the walk's explicit stack: the frontier at
+// depth k, the actions still to try below it.
+template <class S>
+struct ChunkLevel {
+  std::vector<ComponentFrontier<S>> frontier;
+  std::vector<int> actions;
+  std::size_t next = 0;
 };
 
 template <class S>
@@ -65,7 +77,7 @@ struct ChunkWalker {
     for (const auto& f : frontier) {
       const auto& c = data.components[static_cast<std::size_t>(f.component)];
       if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
-        for (const auto& [x, p] : f.forward.back())
+        for (const auto& [x, p] : f.forward)
           for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
             if (q != S(0)) seen[static_cast<std::size_t>(a)] = 1;
       } else {
@@ -82,18 +94,16 @@ struct ChunkWalker {
   // produce it drop out.
   std::vector<ComponentFrontier<S>> extend(const std::vector<ComponentFrontier<S>>& frontier, int k, int action) const {
     std::vector<ComponentFrontier<S>> out;
-    for (const auto& f : frontier) {
+    for (std::size_t index = 0; index < frontier.size(); ++index) {
+      const auto& f = frontier[index];
       const auto& c = data.components[static_cast<std::size_t>(f.component)];
-      ComponentFrontier<S> g{f.component, f.lambda, {}, {}};
+      ComponentFrontier<S> g{f.component, f.lambda, {}, {}, static_cast<int>(index)};
       if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
-        StateDistribution<S> next;
-        for (const auto& [x, p] : f.forward.back())
+        for (const auto& [x, p] : f.forward)
           for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
             if (a == action && q != S(0))
-              for (const auto& t : mdp.next(x, a)) add_to(next, t.next, p * q * t.probability);
-        if (next.empty()) continue;
-        g.forward = f.forward;
-        g.forward.push_back(std::move(next));
+              for (const auto& t : mdp.next(x, a)) add_to(g.forward, t.next, p * q * t.probability);
+        if (g.forward.empty()) continue;
       } else {  // open-loop chunks or segments: keep those that play `action` at step k
         for (int i : f.members)
           if (member_action(c, start, i, k) == action) g.members.push_back(i);
@@ -110,7 +120,7 @@ struct ChunkWalker {
       const auto& c = data.components[static_cast<std::size_t>(i)];
       ComponentFrontier<S> f{i, lambda, {}, {}};
       if (std::holds_alternative<MarkovBehaviour<S>>(c.behaviour)) {
-        f.forward.push_back({{start, S(1)}});
+        f.forward = {{start, S(1)}};
       } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
         const auto& chunks = o->chunks_at[static_cast<std::size_t>(start)];
         for (std::size_t j = 0; j < chunks.size(); ++j)
@@ -125,24 +135,27 @@ struct ChunkWalker {
     return frontier;
   }
 
-  // The leaf's joint P(s_k = x, chunk) summed over components.
-  void complete_leaf(const std::vector<ComponentFrontier<S>>& frontier, ChunkLeaf<S>& leaf) const {
+  // The leaf's joint P(s_k = x, chunk) summed over components; levels[k] is
+  // the prefix tree's node at depth k on the path to the leaf (k = 0..h).
+  void complete_leaf(const std::vector<ChunkLevel<S>>& levels, ChunkLeaf<S>& leaf) const {
     leaf.joint.assign(static_cast<std::size_t>(h) + 1, {});
     leaf.probability = S(0);
-    for (const auto& f : frontier) {
+    for (const auto& f : levels[static_cast<std::size_t>(h)].frontier) {
       const auto& c = data.components[static_cast<std::size_t>(f.component)];
       if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
         // Backward: beta_k(x) = P(a_{k:h} = chunk_{k:h} | s_k = x), on supp(alpha_k).
         std::map<int, S> beta;
-        for (const auto& [x, p] : f.forward[static_cast<std::size_t>(h)]) {
+        for (const auto& [x, p] : f.forward) {
           beta[x] = S(1);
           add_to(leaf.joint[static_cast<std::size_t>(h)], x, f.lambda * p);
           leaf.probability += f.lambda * p;
         }
+        const ComponentFrontier<S>* at = &f;  // this component's node at depth k + 1
         for (int k = h - 1; k >= 0; --k) {
+          at = &levels[static_cast<std::size_t>(k)].frontier[static_cast<std::size_t>(at->parent)];
           int a = leaf.actions[static_cast<std::size_t>(k)];
           std::map<int, S> previous;
-          for (const auto& [x, p] : f.forward[static_cast<std::size_t>(k)]) {
+          for (const auto& [x, p] : at->forward) {
             S q(0);
             for (const auto& [b_action, prob] : policy_at(mdp, c, *b, k, x, start))
               if (b_action == a) q = prob;
@@ -182,21 +195,34 @@ struct ChunkWalker {
     }
   }
 
+  // Depth first over the prefix tree, children in action order, visiting
+  // each leaf; leaf.actions and leaf.rollout follow the stack.
   template <class Visit>
-  void walk(const std::vector<ComponentFrontier<S>>& frontier, ChunkLeaf<S>& leaf, Visit& visit) const {
-    int k = static_cast<int>(leaf.actions.size());
-    if (k == h) {
-      complete_leaf(frontier, leaf);
-      visit(static_cast<const ChunkLeaf<S>&>(leaf));
-      return;
-    }
-    for (int a : next_actions(frontier, k)) {
-      auto child = extend(frontier, k, a);
+  void walk(ChunkLeaf<S>& leaf, Visit& visit) const {
+    std::vector<ChunkLevel<S>> levels;
+    levels.push_back({root(), {}, 0});
+    if (h > 0) levels.back().actions = next_actions(levels.back().frontier, 0);
+    while (!levels.empty()) {
+      const int k = static_cast<int>(levels.size()) - 1;
+      if (k == h) {
+        complete_leaf(levels, leaf);
+        visit(static_cast<const ChunkLeaf<S>&>(leaf));
+      }
+      auto& top = levels.back();
+      if (k == h || top.next == top.actions.size()) {
+        levels.pop_back();
+        if (k > 0) {
+          leaf.rollout.pop_back();
+          leaf.actions.pop_back();
+        }
+        continue;
+      }
+      const int a = top.actions[top.next++];
+      ChunkLevel<S> child{extend(top.frontier, k, a), {}, 0};
       leaf.actions.push_back(a);
       leaf.rollout.push_back(step_blind(mdp, leaf.rollout.back(), a, blind_chunk, start, k));
-      walk(child, leaf, visit);
-      leaf.rollout.pop_back();
-      leaf.actions.pop_back();
+      if (k + 1 < h) child.actions = next_actions(child.frontier, k + 1);
+      levels.push_back(std::move(child));  // `top` is invalid from here
     }
   }
 };
@@ -210,53 +236,76 @@ void for_each_supported_chunk(const Mdp<S>& mdp, const DataDistribution<S>& data
   ChunkLeaf<S> leaf;
   leaf.start = start;
   leaf.rollout.push_back({{start, S(1)}});
-  walker.walk(walker.root(), leaf, visit);
+  walker.walk(leaf, visit);
 }
 
 // |supp(P_D(a_{t:t+h} | s_t))|, counted on supports alone with the prefix
 // tree's nodes memoised by what they can still produce (the subset
 // construction), so a count far beyond what could be enumerated is cheap.
-// Saturates at the largest uint64.
+// Saturates at the largest uint64. An explicit stack, h levels at most.
 template <class S>
 std::uint64_t count_supported_chunks(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h) {
+  if (h == 0) return 1;  // the empty chunk
   detail::ChunkWalker<S> walker{mdp, data, start, h};
   using Key = std::vector<int>;
+  using Frontier = std::vector<detail::ComponentFrontier<S>>;
   std::vector<std::map<Key, std::uint64_t>> memo(static_cast<std::size_t>(h) + 1);
   const std::uint64_t saturated = std::numeric_limits<std::uint64_t>::max();
+  auto add = [&](std::uint64_t& total, std::uint64_t sub) {
+    total = sub > saturated - total ? saturated : total + sub;
+  };
   // Probabilities replaced by 1: only supports matter for the count.
-  auto key_of = [](const std::vector<detail::ComponentFrontier<S>>& frontier) {
+  auto key_of = [](const Frontier& frontier) {
     Key key;
     for (const auto& f : frontier) {
       key.push_back(-1 - f.component);
-      if (!f.forward.empty())
-        for (const auto& [x, p] : f.forward.back()) key.push_back(x);
+      for (const auto& [x, p] : f.forward) key.push_back(x);
       for (int i : f.members) key.push_back(i);
     }
     return key;
   };
-  auto supports_only = [](std::vector<detail::ComponentFrontier<S>> frontier) {
+  auto supports_only = [](Frontier frontier) {
     for (auto& f : frontier)
-      if (!f.forward.empty()) {
-        StateDistribution<S> last;
-        for (const auto& [x, p] : f.forward.back()) last[x] = S(1);
-        f.forward = {std::move(last)};
-      }
+      for (auto& [x, p] : f.forward) p = S(1);
     return frontier;
   };
-  auto count = [&](auto& self, const std::vector<detail::ComponentFrontier<S>>& frontier, int k) -> std::uint64_t {
-    if (k == h) return 1;
-    Key key = key_of(frontier);
-    auto& level = memo[static_cast<std::size_t>(k)];
-    if (auto it = level.find(key); it != level.end()) return it->second;
+  struct Node {
+    Frontier frontier;
+    Key key;
+    std::vector<int> actions;
+    std::size_t next = 0;
     std::uint64_t total = 0;
-    for (int a : walker.next_actions(frontier, k)) {
-      std::uint64_t sub = self(self, supports_only(walker.extend(frontier, k, a)), k + 1);
-      total = sub > saturated - total ? saturated : total + sub;
-    }
-    level.emplace(std::move(key), total);
-    return total;
   };
-  return count(count, supports_only(walker.root()), 0);
+  std::vector<Node> stack;
+  auto push = [&](Frontier frontier, Key key, int k) {
+    auto actions = walker.next_actions(frontier, k);
+    stack.push_back({std::move(frontier), std::move(key), std::move(actions), 0, 0});
+  };
+  push(supports_only(walker.root()), {}, 0);
+  while (true) {
+    const int k = static_cast<int>(stack.size()) - 1;
+    auto& top = stack.back();
+    if (top.next == top.actions.size()) {
+      const std::uint64_t total = top.total;
+      memo[static_cast<std::size_t>(k)].emplace(std::move(top.key), total);
+      stack.pop_back();
+      if (stack.empty()) return total;
+      add(stack.back().total, total);
+      continue;
+    }
+    Frontier child = supports_only(walker.extend(top.frontier, k, top.actions[top.next++]));
+    if (k + 1 == h) {
+      add(top.total, 1);
+      continue;
+    }
+    Key key = key_of(child);
+    const auto& level = memo[static_cast<std::size_t>(k) + 1];
+    if (auto it = level.find(key); it != level.end()) {
+      add(top.total, it->second);
+      continue;
+    }
+    push(std::move(child), std::move(key), k + 1);  // `top` is invalid from here
+  }
 }
 
 }  // namespace olc
