@@ -1,7 +1,8 @@
-# libFuzzer harness for the reader, built with clang only (cmake -DOLC_FUZZ=ON
-# with CXX=clang++); `ctest -L fuzz` runs it for a bounded time from a seed
-# corpus of examples/ (docs/testing.md: how to run it longer).
-option(OLC_FUZZ "build the libFuzzer harness of the reader (needs clang)" OFF)
+# libFuzzer harnesses of the reader and of the whole pipeline, built with
+# clang only (cmake -DOLC_FUZZ=ON with CXX=clang++); `ctest -L fuzz` runs each
+# for a bounded time from a seed corpus of examples/ (docs/testing.md: how to
+# run them longer).
+option(OLC_FUZZ "build the libFuzzer harnesses (needs clang)" OFF)
 if(OLC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "OLC_FUZZ needs clang and libFuzzer: configure with CXX=clang++")
@@ -23,4 +24,24 @@ if(OLC_FUZZ)
            COMMAND fuzz_reader -max_total_time=${OLC_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
                    -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/reader.dict ${olc_fuzz_corpus} ${PROJECT_SOURCE_DIR}/examples)
   set_tests_properties(fuzz_reader PROPERTIES LABELS fuzz TIMEOUT 600)
+
+  # The pipeline: the kernel's own sources compiled into the harness, so that
+  # everything it runs is instrumented.
+  get_target_property(olc_kernel_sources olc_kernel SOURCES)
+  list(TRANSFORM olc_kernel_sources PREPEND ${PROJECT_SOURCE_DIR}/)
+  add_executable(fuzz_pipeline fuzz/fuzz_pipeline.cpp ${olc_kernel_sources})
+  target_include_directories(fuzz_pipeline PRIVATE ${PROJECT_SOURCE_DIR} ${OLC_GENERATED_INCLUDE_DIR})
+  target_link_libraries(fuzz_pipeline PRIVATE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json olc::mpfr
+                                              olc::gmp)
+  # Optimised whatever the build type: the analysis at -O0 under ASan runs too few inputs a second.
+  target_compile_options(fuzz_pipeline PRIVATE ${olc_fuzz_flags} -g -O1)
+  target_link_options(fuzz_pipeline PRIVATE ${olc_fuzz_flags})
+  set(olc_fuzz_pipeline_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_pipeline_corpus)
+  file(MAKE_DIRECTORY ${olc_fuzz_pipeline_corpus})
+  add_test(NAME fuzz_pipeline
+           COMMAND fuzz_pipeline -max_total_time=${OLC_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=2048
+                   -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/reader.dict ${olc_fuzz_pipeline_corpus}
+                   ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/mdp/good_inputs
+                   ${CMAKE_CURRENT_SOURCE_DIR}/mdp/bad_inputs)
+  set_tests_properties(fuzz_pipeline PROPERTIES LABELS fuzz TIMEOUT 600)
 endif()
