@@ -338,18 +338,34 @@ struct GlobalWalker {
     }
   }
 
+  // Depth first, children in action order, on an explicit stack of the
+  // prefix's levels (h of them: never a recursion h deep).
   void walk(const std::vector<VariabilityFrontier<S>>& frontier, std::vector<int>& chunk, const S& discount) {
-    const int k = static_cast<int>(chunk.size());
-    if (k == h) {
-      leaf(frontier, chunk);
-      return;
-    }
-    for (int a : next_actions(frontier, k)) {
-      auto child = extend(frontier, k, a, discount);
+    struct Level {
+      std::vector<VariabilityFrontier<S>> frontier;
+      S discount;
+      std::vector<int> actions;
+      std::size_t next = 0;
+    };
+    std::vector<Level> levels;
+    const auto depth = [&] { return static_cast<int>(chunk.size()); };
+    levels.push_back({frontier, discount, depth() < h ? next_actions(frontier, depth()) : std::vector<int>{}, 0});
+    while (!levels.empty()) {
+      auto& top = levels.back();
+      const int k = depth();
+      if (k == h) leaf(top.frontier, chunk);
+      if (k == h || top.next == top.actions.size()) {
+        levels.pop_back();
+        if (!levels.empty()) chunk.pop_back();
+        continue;
+      }
+      const int a = top.actions[top.next++];
+      auto child = extend(top.frontier, k, a, top.discount);
       if (child.empty()) continue;
+      const S next_discount = top.discount * mdp.gamma;
+      auto actions = k + 1 < h ? next_actions(child, k + 1) : std::vector<int>{};
       chunk.push_back(a);
-      walk(child, chunk, discount * mdp.gamma);
-      chunk.pop_back();
+      levels.push_back({std::move(child), next_discount, std::move(actions), 0});  // `top` is invalid from here
     }
   }
 };
