@@ -229,14 +229,18 @@ const char* stage = "reading the options";
 void print_summary(std::ostream& out, const Sweep& sweep, const Summary& s) {
   out << sweep.label << ": " << s.rows << " rows, " << s.in_scope << " in scope, " << s.violations << " violations, "
       << s.errors << " errors";
+  if (s.limits) out << ", " << s.limits << " stopped at a limit (first: " << shortened(s.first_limit, 300) << ")";
   if (s.max_ratio) out << ", ratio in [" << decimal_text(*s.min_ratio) << ", " << decimal_text(*s.max_ratio) << "]";
   if (s.interrupted) out << " (interrupted)";
   out << "\n";
 }
 
+// A violation or a failed row outranks a row stopped at a limit (out of
+// memory, the chunk limit), which is a limit like --max-rows: exit 2.
 int status_of(const Summary& s) {
   if (s.interrupted) return exit_interrupted;
-  return s.violations || s.errors ? exit_violated : 0;
+  if (s.violations || s.errors) return exit_violated;
+  return s.limits ? exit_bad_usage : 0;
 }
 
 std::string erratum_for(const Sweep& sweep, const fs::path& out_dir) {
@@ -386,7 +390,7 @@ int main(int argc, char** argv) {
       "Exact arithmetic; CSV columns: the parameters (or seed and instance size), the hypothesis constants,\n"
       "bound, actual, ratio (p/q, each with a _decimal column), in_scope, holds, note.\n"
       "Exit status: 0 every row agrees with the statement; 1 a file, a write or gnuplot failed; 2 bad options,\n"
-      "a limit exceeded (--max-rows) or out of memory;\n"
+      "a limit exceeded (--max-rows), out of memory, or a row stopped at a limit (its note says \"limit: ...\");\n"
       "3 some row violates the statement or failed to compute; 130 interrupted (the CSV holds the rows done).\n"
       "Examples:\n"
       "  olc_sweep --list\n"

@@ -57,6 +57,7 @@ std::string verdict(const IndexEntry& e) {
   const Summary& s = e.summary;
   std::string out;
   if (s.errors) out += std::to_string(s.errors) + " rows failed to compute; ";
+  if (s.limits) out += std::to_string(s.limits) + " rows stopped at a limit; ";
   if (s.interrupted) out += "interrupted; ";
   const int checked = s.in_scope - s.errors;
   if (s.violations == 0)

@@ -2,7 +2,11 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <new>
 #include <sstream>
+
+#include "mdp/chunk_tree.hpp"
 
 namespace olc::reports {
 
@@ -258,6 +262,11 @@ Summary run_sweep(const Sweep& sweep, const Plan& plan, const std::function<void
     grid_points(sweep, plan.grid);  // rejects a grid
     const int count = plan.count >= 0 ? plan.count : sweep.default_count;
     const std::uint64_t seed = plan.seed.value_or(sweep.default_seed);
+    // The CSV's seed column is a signed 64-bit integer: no seed may wrap it.
+    const std::uint64_t top = std::numeric_limits<std::int64_t>::max();
+    if (seed > top || (count > 0 && static_cast<std::uint64_t>(count - 1) > top - seed))
+      throw SweepError("--seed " + std::to_string(seed) + " with " + std::to_string(count) +
+                       " instances: the seeds must stay at most " + std::to_string(top));
     for (int i = 0; i < count; ++i) seeds.push_back(seed + static_cast<std::uint64_t>(i));
   }
   const int total = static_cast<int>(sweep.kind == Kind::tightness ? points.size() : seeds.size());
@@ -284,18 +293,40 @@ Summary run_sweep(const Sweep& sweep, const Plan& plan, const std::function<void
       }
     else
       cells["seed"] = static_cast<long long>(seeds[static_cast<std::size_t>(i)]);
+    std::optional<std::string> limit;  // why a limit stopped the row
     try {
       Cells computed = sweep.kind == Kind::tightness
                            ? sweep.evaluate(points[static_cast<std::size_t>(i)])
                            : sweep.evaluate_random(seeds[static_cast<std::size_t>(i)], options);
       for (auto& [name, value] : computed) cells[name] = std::move(value);
+    } catch (const std::bad_alloc&) {
+      limit = "out of memory";
+    } catch (const ChunkLimitError& e) {
+      limit = e.what();
     } catch (const std::exception& e) {
       cells["note"] = std::string("error: ") + e.what();
       cells.erase("bound");
       cells.erase("actual");
       ++summary.errors;
     }
-    RowResult row = finish_row(sweep, std::move(cells));
+    RowResult row;
+    if (limit) {
+      // Not a failed row and not a verdict: the instance was never decided.
+      cells["note"] = "limit: " + *limit;
+      row.cells = std::move(cells);
+      row.in_scope = false;
+      if (summary.limits++ == 0) {
+        std::string at;
+        if (sweep.kind == Kind::tightness)
+          for (const auto& [name, value] : points[static_cast<std::size_t>(i)])
+            at += (at.empty() ? "" : ", ") + name + "=" + to_text(value);
+        else
+          at = "seed " + std::to_string(seeds[static_cast<std::size_t>(i)]);
+        summary.first_limit = at + ": " + *limit;
+      }
+    } else {
+      row = finish_row(sweep, std::move(cells));
+    }
     ++summary.rows;
     if (row.in_scope) ++summary.in_scope;
     if (row.holds && !*row.holds) ++summary.violations;

@@ -114,6 +114,11 @@ std::string csv_line(const Sweep& sweep, const RowResult& row);
 
 struct Summary {
   int rows = 0, in_scope = 0, violations = 0, errors = 0;
+  // Rows stopped by a limit (out of memory, the chunk limit): neither failed
+  // nor in scope, their note "limit: ..."; first_limit: the first such row
+  // ("seed 7: out of memory", "h=3, gamma=1/2: ...").
+  int limits = 0;
+  std::string first_limit;
   std::optional<Rational> max_ratio, min_ratio;
   bool interrupted = false;
 };
@@ -128,7 +133,11 @@ struct Plan {
 
 // Runs the sweep: `emit` receives each CSV line (header first) as soon as the
 // row is computed; `progress(done, total)` after each row; stops early (and
-// marks the summary interrupted) when *cancel becomes true.
+// marks the summary interrupted) when *cancel becomes true. A row whose
+// evaluation throws is written with its note: "limit: ..." for
+// std::bad_alloc and ChunkLimitError (in_scope and holds left empty, counted
+// in Summary::limits), "error: ..." for any other exception (a failed row,
+// counted in Summary::errors). Throws SweepError if a seed would pass 2^63 - 1.
 Summary run_sweep(const Sweep& sweep, const Plan& plan, const std::function<void(const std::string&)>& emit,
                   const std::function<void(int, int)>& progress = {}, const std::atomic<bool>* cancel = nullptr);
 
