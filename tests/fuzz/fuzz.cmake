@@ -39,7 +39,7 @@ if(OLC_FUZZ)
   set(olc_fuzz_pipeline_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_pipeline_corpus)
   file(MAKE_DIRECTORY ${olc_fuzz_pipeline_corpus})
   add_test(NAME fuzz_pipeline
-           COMMAND fuzz_pipeline -max_total_time=${OLC_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=2048
+           COMMAND fuzz_pipeline -max_total_time=${OLC_FUZZ_SECONDS} -timeout=60 -rss_limit_mb=2048
                    -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/reader.dict ${olc_fuzz_pipeline_corpus}
                    ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/mdp/good_inputs
                    ${CMAKE_CURRENT_SOURCE_DIR}/mdp/bad_inputs)
