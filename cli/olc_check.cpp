@@ -486,7 +486,7 @@ int main(int argc, char** argv) {
   app.add_option("--max-chunks", options.max_chunks,
                  "most supported (s_t, chunk) pairs to enumerate (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac); "
                  "past it olc_check stops and says how many it would need")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62))
+      ->check(CLI::Range(std::uint64_t{1}, max_chunks_flag))
       ->capture_default_str();
   app.add_flag(
       "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },

@@ -74,6 +74,9 @@ struct OlcOptions {
   std::uint64_t max_chunks = 1000000;  // over all start states
 };
 
+// The largest --max-chunks the tools accept.
+constexpr std::uint64_t max_chunks_flag = std::uint64_t{1} << 62;
+
 // Total supported (s_t, chunk) pairs; throws ChunkLimitError past the limit.
 template <class S>
 std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, std::uint64_t max_chunks) {
@@ -89,8 +92,9 @@ std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& da
     auto count = [&](std::uint64_t n) { return n == saturated ? std::string("more than 1.8e19") : std::to_string(n); };
     throw ChunkLimitError("the data supports " + count(total) + " (s_t, chunk) pairs (the most, " + count(largest) +
                           ", at state '" + mdp.state_names[static_cast<std::size_t>(largest_state)] +
-                          "'), more than the limit of " + std::to_string(max_chunks) + "; raise it with --max-chunks " +
-                          count(total));
+                          "'), more than the limit of " + std::to_string(max_chunks) +
+                          (total > max_chunks_flag ? "; lower h (no --max-chunks reaches it)"
+                                                   : "; raise it with --max-chunks " + count(total)));
   }
   return total;
 }
