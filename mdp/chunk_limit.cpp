@@ -25,8 +25,9 @@ std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& da
     auto count = [&](std::uint64_t n) { return n == saturated ? std::string("more than 1.8e19") : std::to_string(n); };
     throw ChunkLimitError("the data supports " + count(total) + " (s_t, chunk) pairs (the most, " + count(largest) +
                           ", at state '" + mdp.state_names[static_cast<std::size_t>(largest_state)] +
-                          "'), more than the limit of " + std::to_string(max_chunks) + "; raise it with --max-chunks " +
-                          count(total));
+                          "'), more than the limit of " + std::to_string(max_chunks) +
+                          (total > max_chunks_flag ? "; lower h (no --max-chunks reaches it)"
+                                                   : "; raise it with --max-chunks " + count(total)));
   }
   return total;
 }

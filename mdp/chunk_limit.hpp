@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "mdp/chunk_tree.hpp"
+#include "mdp/limits.hpp"
 
 namespace olc {
 

@@ -28,6 +28,9 @@ struct Limits {
   }
 };
 
+// The largest --max-chunks the tools accept (past it, lower h instead).
+constexpr std::uint64_t max_chunks_flag = std::uint64_t{1} << 62;
+
 // Worker threads of parallel_map (mdp/parallel.hpp): 0 means the machine's
 // cores. Set once by a tool (--threads) before any work starts.
 void set_worker_threads(unsigned threads);
