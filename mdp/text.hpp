@@ -53,6 +53,12 @@ inline std::string shortened(std::string_view text, std::size_t keep = 40) {
 }
 
 // A name as messages quote it: 'name', escaped and shortened.
-inline std::string quoted_name(std::string_view name) { return "'" + shortened(name) + "'"; }
+// (Built by appending: GCC 12 warns falsely, -Wrestrict, on "'" + std::string&&.)
+inline std::string quoted_name(std::string_view name) {
+  std::string quoted(1, '\'');
+  quoted += shortened(name);
+  quoted += '\'';
+  return quoted;
+}
 
 }  // namespace olc
