@@ -13,28 +13,15 @@
 #include "mdp/json_io.hpp"
 #include "properties/bounds.hpp"
 #include "support/instances.hpp"
+#include "support/run_tool.hpp"
 
 namespace {
 
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using olc::test_support::Run;
+using olc::test_support::slurp;
 
 Run run_olc_check(const std::string& args) {
-  auto dir = std::filesystem::temp_directory_path() / ("olc_check_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::string command =
-      std::string(OLC_CHECK_BINARY) + " " + args + " > " + (dir / "out").string() + " 2> " + (dir / "err").string();
-  int status = std::system(command.c_str());
-  return {WEXITSTATUS(status), slurp(dir / "out"), slurp(dir / "err")};
+  return olc::test_support::run_tool(OLC_CHECK_BINARY, args, "olc_check_test");
 }
 
 Run run_on_text(const std::string& text, const std::string& options = "") {

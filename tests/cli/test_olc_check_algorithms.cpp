@@ -11,27 +11,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/run_tool.hpp"
+
 namespace {
 
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using olc::test_support::Run;
+using olc::test_support::slurp;
 
 Run run_olc_check(const std::string& args) {
-  auto dir = std::filesystem::temp_directory_path() / ("olc_check_algorithms_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::string command =
-      std::string(OLC_CHECK_BINARY) + " " + args + " > " + (dir / "out").string() + " 2> " + (dir / "err").string();
-  int status = std::system(command.c_str());
-  return {WEXITSTATUS(status), slurp(dir / "out"), slurp(dir / "err")};
+  return olc::test_support::run_tool(OLC_CHECK_BINARY, args, "olc_check_algorithms");
 }
 
 std::string example(const std::string& name) { return std::string(OLC_SOURCE_DIR) + "/examples/" + name; }

@@ -10,26 +10,14 @@
 #include <sstream>
 
 #include "reports/sweep.hpp"
+#include "support/run_tool.hpp"
 
 namespace {
 
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
+using olc::test_support::Run;
+using olc::test_support::slurp;
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::filesystem::path scratch() {
-  auto dir = std::filesystem::temp_directory_path() / ("olc_sweep_algorithms_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch() { return olc::test_support::scratch("olc_sweep_algorithms"); }
 
 Run run_olc_sweep(const std::string& args) {
   auto dir = scratch();

@@ -27,28 +27,17 @@
 
 extern char** environ;
 
+#include "support/run_tool.hpp"
+
 namespace {
 
 using namespace olc;
 using json = nlohmann::json;
 
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
+using olc::test_support::Run;
+using olc::test_support::slurp;
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::filesystem::path scratch() {
-  auto dir = std::filesystem::temp_directory_path() / ("olc_search_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path scratch() { return olc::test_support::scratch("olc_search_test"); }
 
 Run run(const std::string& binary, const std::string& args, const std::string& tag) {
   const auto dir = scratch();
