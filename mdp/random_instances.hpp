@@ -48,8 +48,9 @@ inline Instance<Rational> random_instance(std::uint64_t seed, const RandomInstan
   auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   const int S = uniform(o.min_states, o.max_states), A = uniform(o.min_actions, o.max_actions);
   std::vector<std::string> states, actions;
-  for (int s = 0; s < S; ++s) states.push_back("s" + std::to_string(s));
-  for (int a = 0; a < A; ++a) actions.push_back("a" + std::to_string(a));
+  // std::string(1, c) += ...: GCC 12 warns falsely (-Wrestrict) on "s" + std::string&&.
+  for (int s = 0; s < S; ++s) states.push_back(std::string(1, 's') += std::to_string(s));
+  for (int a = 0; a < A; ++a) actions.push_back(std::string(1, 'a') += std::to_string(a));
   Instance<Rational> instance;
   instance.h = uniform(o.min_h, o.max_h);
   instance.n = instance.h;

@@ -31,7 +31,7 @@ Sweep bcvbias() {
   s.default_seed = 1;
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
     const auto instance = random::random_instance(seed, o);
-    const auto a = compute_facts(instance, {.chunks = false});
+    const auto a = compute_facts(instance, {.chunks = false, .limits = {}});
     const auto hypotheses = results::thm_bcvbias_hypotheses(a);
     Cells c;
     describe(instance, c);
@@ -80,7 +80,7 @@ Sweep bcvbiastight() {
     const Rational gamma = p.at("gamma"), delta = p.at("delta");
     const bool flip = p.at("flip") == 1;
     const auto instance = constructions::thm_bcvbiastight<Rational>({h, !flip}, gamma, delta);
-    const auto a = compute_facts(instance, {.chunks = false});
+    const auto a = compute_facts(instance, {.chunks = false, .limits = {}});
     require_facts(a, {"olc", "Vhat_ac", "V_ac"});
     const Rational eps = constant(results::thm_bcvbias_hypotheses(a).weak_olc);
     const int x0 = 0;

@@ -52,7 +52,7 @@ Sweep ddyn_con() {
   s.default_seed = 401;
   s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
     const auto instance = near_deterministic(seed, o);
-    const auto a = compute_facts(instance, {.chunks = false});
+    const auto a = compute_facts(instance, {.chunks = false, .limits = {}});
     const auto hypotheses = results::thm_ddyn_con_hypotheses(a);
     const auto row = results::thm_ddyn_con(a);
     Cells c;
