@@ -1,7 +1,11 @@
 // Plots of a sweep's CSV with gnuplot (Debian gnuplot-nox): SVG and PNG.
 // Tightness: the bound as a curve against the varied parameter (one curve per
-// combination of the other parameters), the actual values as points on it.
-// Bounds: a scatter of actual against bound with the diagonal actual = bound.
+// combination of the other parameters), the actual values as points on it, a
+// target as a dashed curve; series with identical data are drawn once and
+// named together in the key; a caption under the graph says what each style is.
+// Bounds: a scatter of actual against bound with the diagonal actual = bound,
+// on log axes when no value is negative and the positive ones span more than
+// a factor 100 (zeros then sit on a tick "0"; the axis labels say so).
 #pragma once
 
 #include <string>
