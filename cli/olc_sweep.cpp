@@ -423,10 +423,8 @@ int main(int argc, char** argv) {
       "Exact arithmetic; CSV columns: the parameters (or seed and instance size), the hypothesis constants,\n"
       "bound, actual, ratio (p/q, each with a _decimal column), in_scope, holds, note.\n"
       "Exit status: 0 every row agrees with the statement; 1 a file, a write or gnuplot failed; 2 bad options,\n"
-      "a limit exceeded (--max-rows, --timeout), out of memory, or a row stopped at a limit (its note says
-"
-      "\"limit: ...\");
-"
+      "a limit exceeded (--max-rows, --timeout), out of memory, or a row stopped at a limit (its note says\n"
+      "\"limit: ...\");\n"
       "3 some row violates the statement or failed to compute; 130 interrupted (the CSV holds the rows done).\n"
       "Examples:\n"
       "  olc_sweep --list\n"
