@@ -206,12 +206,12 @@ std::string tightness_script(const Sweep& sweep, const CsvTable& table, const st
   std::size_t longest = 0;
   for (const auto& name : names) longest = std::max(longest, name.size());
   const std::size_t entries = names.size() + (sweep.has_target ? 1 : 0);
-  const bool key_below = longest > 45;
-  body += key_below ? "set key below box\nset bmargin " + std::to_string(entries + 6 + caption_lines) + "\n"
+  const bool key_below = longest > 55;
+  body += key_below ? "set key below box maxcols 1\nset bmargin " + std::to_string(entries + 6 + caption_lines) + "\n"
                     : "set key outside right top box\nset bmargin " + std::to_string(4 + caption_lines) + "\n";
-  // Above a key below the graph, else at the bottom (heights in screen fractions of a key row).
+  // Bottom right, clear of a long y label; above a key under the graph (a key row is about 0.03 of the height).
   const double caption_y = 0.02 + 0.025 * (caption_lines - 1) + (key_below ? 0.03 * (entries + 1) : 0.0);
-  body += "set label 101 " + literal(caption) + " at screen 0.01, screen " + fmt(caption_y) + " left\n";
+  body += "set label 101 " + literal(caption) + " at screen 0.99, screen " + fmt(caption_y) + " right\n";
   return terminals(base, data + body + plot);
 }
 
@@ -281,7 +281,7 @@ std::string bound_script(const Sweep& sweep, const CsvTable& table, const std::s
   block("$out", out_of_scope, "pt 2 ps 0.8 lc rgb '#999999'", "out of scope");
   auto scale_note = [&](int zeros) {
     if (!log_scale) return std::string();
-    std::string note = "  [log scale";
+    std::string note = "\n[log scale";
     if (zeros > 0)
       note += "; " + std::to_string(zeros) + " zero value" + (zeros > 1 ? "s" : "") + " drawn at the tick 0";
     return note + "]";
