@@ -8,7 +8,7 @@ $ok << EOD
 0.102962895206 0.061746050586
 0.208778173191 0.0474911060023
 0.0928545520493 0.0305675699816
-0 0
+0.000316227766017 0.000316227766017
 0.533333333333 0.278524743779
 0.0491393850943 0.0227710574397
 0.132259512057 0.0280122083057
@@ -18,11 +18,11 @@ $ok << EOD
 0.667495800423 0.158720675301
 0.0263174343133 0.0139848312391
 0.0784534375783 0.0298840987225
-0 0
+0.000316227766017 0.000316227766017
 1.12621020577 0.134375091212
 0.0336055015278 0.0107112998433
 0.271266112783 0.11359475873
-0 0
+0.000316227766017 0.000316227766017
 0.215157100543 0.171189713367
 0.784118684204 0.0963576198507
 0.0370395063375 0.0103996373434
@@ -34,14 +34,20 @@ $ok << EOD
 0.0491393850943 0.0306951562346
 EOD
 set title "corollary:vb: optimality gap of AC policies, D* optimal and weakly OLC (30 instances)"
-set xlabel "bound: gamma eps / ((1-gamma)(1-(1-eps) gamma^h))  (corollary:vb)"
-set ylabel "actual: max_s V* - V~_ac"
+set xlabel "bound: gamma eps / ((1-gamma)(1-(1-eps) gamma^h))  (corollary:vb)\n[log scale; 3 zero values drawn at the tick 0]"
+set ylabel "actual: max_s V* - V~_ac\n[log scale; 3 zero values drawn at the tick 0]"
+set logscale xy
+set format xy '%g'
+set xtics add ("0" 0.000316227766017)
+set arrow from 0.000316227766017, graph 0 to 0.000316227766017, graph 1 nohead dt 3 lc rgb '#777777'
+set ytics add ("0" 0.000316227766017)
+set arrow from graph 0, first 0.000316227766017 to graph 1, first 0.000316227766017 nohead dt 3 lc rgb '#777777'
 set key left top box opaque
 set grid
 set size ratio -1
-set xrange [-0.709410186104:18.4446648387]
-set yrange [-0.709410186104:18.4446648387]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
+set xrange [0.000199526231497:26.2295551964]
+set yrange [0.000199526231497:26.2295551964]
+plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/corollary_vb.png"
 replot

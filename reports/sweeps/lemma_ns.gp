@@ -3,45 +3,51 @@ set terminal svg size 960,640 dynamic noenhanced font 'Sans,12' background rgb '
 set output "reports/sweeps/lemma_ns.svg"
 $ok << EOD
 0.0650219080733 0.0658771908204
-0 0
+3.16227766017e-06 3.16227766017e-06
 0.374161002361 0.402810138774
 0.296747196335 0.619688294564
-0 0.000563612945657
+3.16227766017e-06 0.000563612945657
 0.34948368353 0.405371868849
 0.134901234568 0.176395982703
 0.0010207682226 0.00103383480836
 0.265841751544 0.308307909473
 0.00642526755081 0.00648324733339
-0 1.58014874142
-0 0.161344779372
+3.16227766017e-06 1.58014874142
+3.16227766017e-06 0.161344779372
 0.579419634608 1.27315913129
-0 0
+3.16227766017e-06 3.16227766017e-06
 0.108970976223 0.123015014322
-0 8.53376597837e-05
+3.16227766017e-06 8.53376597837e-05
 0.749347648619 1.38311548813
 0.058442804784 0.0601832886267
-0 0
+3.16227766017e-06 3.16227766017e-06
 0.0716777334938 0.114593397432
-0 0
+3.16227766017e-06 3.16227766017e-06
 0.101555894114 0.108690166826
 0.2018064172 0.261920115678
 0.0394674746102 0.0397752726752
 0.666220979701 0.888028124735
-0 0
+3.16227766017e-06 3.16227766017e-06
 0.668633892796 0.76822331368
-0 0.847487242869
+3.16227766017e-06 0.847487242869
 0.00668536575948 0.00679969426629
 0.0818452380952 0.108166738708
 EOD
 set title "lemma:ns: the uncorrected n-step fixed point under delta_n-sub-optimal data (30 instances)"
-set xlabel "bound: delta_n / (1-gamma^n)  (lemma:ns)"
-set ylabel "actual: min over supp(P_D(s_t, a_t)) of Q* - Q*_n"
+set xlabel "bound: delta_n / (1-gamma^n)  (lemma:ns)\n[log scale; 10 zero values drawn at the tick 0]"
+set ylabel "actual: min over supp(P_D(s_t, a_t)) of Q* - Q*_n\n[log scale; 5 zero values drawn at the tick 0]"
+set logscale xy
+set format xy '%g'
+set xtics add ("0" 3.16227766017e-06)
+set arrow from 3.16227766017e-06, graph 0 to 3.16227766017e-06, graph 1 nohead dt 3 lc rgb '#777777'
+set ytics add ("0" 3.16227766017e-06)
+set arrow from graph 0, first 3.16227766017e-06 to graph 1, first 3.16227766017e-06 nohead dt 3 lc rgb '#777777'
 set key right bottom box opaque
 set grid
 set size ratio -1
-set xrange [-0.0632059496568:1.64335469108]
-set yrange [-0.0632059496568:1.64335469108]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual >= bound)"
+set xrange [1.99526231497e-06:2.55062074933]
+set yrange [1.99526231497e-06:2.55062074933]
+plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual >= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/lemma_ns.png"
 replot

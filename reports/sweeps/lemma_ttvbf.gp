@@ -24,7 +24,7 @@ $ok << EOD
 0.340277777778 0.305555555556
 0.166666666667 0.166666666667
 0.625 0.138888888889
-1 0
+1 0.000316227766017
 0.541666666667 0.125
 0.652777777778 0.513888888889
 0.625 0.00694444444444
@@ -44,14 +44,18 @@ $ok << EOD
 0.708333333333 0.454861111111
 EOD
 set title "lemma:ttvbf: expectation difference for bounded functions under TV (40 instances)"
-set xlabel "bound: (1 - eps) delta + eps  (lemma:ttvbf)"
-set ylabel "actual: abs(E_P f - E_Q g)"
+set xlabel "bound: (1 - eps) delta + eps  (lemma:ttvbf)\n[log scale]"
+set ylabel "actual: abs(E_P f - E_Q g)\n[log scale; 1 zero value drawn at the tick 0]"
+set logscale xy
+set format xy '%g'
+set ytics add ("0" 0.000316227766017)
+set arrow from graph 0, first 0.000316227766017 to graph 1, first 0.000316227766017 nohead dt 3 lc rgb '#777777'
 set key left top box opaque
 set grid
 set size ratio -1
-set xrange [-0.04:1.04]
-set yrange [-0.04:1.04]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
+set xrange [0.000199526231497:1.31825673856]
+set yrange [0.000199526231497:1.31825673856]
+plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/lemma_ttvbf.png"
 replot

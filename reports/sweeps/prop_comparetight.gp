@@ -29,13 +29,15 @@ $s3 << EOD
 0.1197 0.5985 0.5985 0.5985
 0.1539 0.7695 0.7695 0.7695
 EOD
-set title "prop:comparetight: worst case of n-step return backup"
 set xlabel "delta_tilde_n: D is delta~_n-optimal: max loss, computed"
 set ylabel "V+_ac(X) - V+_n(X)  (prop:comparetight)"
-set key outside right top box
 set grid
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
-plot $s0 using 1:2 with lines lw 2 lc 1 title "bound, n=2, gamma=1/2", $s0 using 1:4 with points pt 7 ps 0.9 lc 1 notitle, $s1 using 1:2 with lines lw 2 lc 2 title "bound, n=2, gamma=9/10", $s1 using 1:4 with points pt 7 ps 0.9 lc 2 notitle, $s2 using 1:2 with lines lw 2 lc 3 title "bound, n=3, gamma=1/2", $s2 using 1:4 with points pt 7 ps 0.9 lc 3 notitle, $s3 using 1:2 with lines lw 2 lc 4 title "bound, n=3, gamma=9/10", $s3 using 1:4 with points pt 7 ps 0.9 lc 4 notitle, NaN with points pt 7 lc rgb 'black' title 'actual (points)'
+set title "prop:comparetight: worst case of n-step return backup"
+set key outside right top box
+set bmargin 5
+set label 101 "line: bound; marker: actual; each in its series' colour" at screen 0.99, screen 0.02 right
+plot NaN with linespoints lw 2 pt 7 ps 1 lc rgb '#1f77b4' title "n=2, gamma=1/2", $s0 using 1:2 with lines lw 2 lc rgb '#1f77b4' notitle, $s0 using 1:4 with points pt 7 ps 1 lc rgb '#1f77b4' notitle, NaN with linespoints lw 2 pt 5 ps 1 lc rgb '#d62728' title "n=2, gamma=9/10", $s1 using 1:2 with lines lw 2 lc rgb '#d62728' notitle, $s1 using 1:4 with points pt 5 ps 1 lc rgb '#d62728' notitle, NaN with linespoints lw 2 pt 9 ps 1 lc rgb '#2ca02c' title "n=3, gamma=1/2", $s2 using 1:2 with lines lw 2 lc rgb '#2ca02c' notitle, $s2 using 1:4 with points pt 9 ps 1 lc rgb '#2ca02c' notitle, NaN with linespoints lw 2 pt 11 ps 1 lc rgb '#ff7f0e' title "n=3, gamma=9/10", $s3 using 1:2 with lines lw 2 lc rgb '#ff7f0e' notitle, $s3 using 1:4 with points pt 11 ps 1 lc rgb '#ff7f0e' notitle
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/prop_comparetight.png"
 replot

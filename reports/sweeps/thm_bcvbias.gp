@@ -2,7 +2,7 @@
 set terminal svg size 960,640 dynamic noenhanced font 'Sans,12' background rgb 'white'
 set output "reports/sweeps/thm_bcvbias.svg"
 $ok << EOD
-0 0
+3.16227766017e-05 3.16227766017e-05
 5.50964187328 0.0732464214062
 0.0735216841608 0.0105461094515
 0.0175453217593 0.000225781192335
@@ -14,17 +14,17 @@ $ok << EOD
 0.317428495055 0.0405299873819
 0.0293219372856 0.00376508713123
 0.330452465684 0.0199387518192
-0 0
-0 0
+3.16227766017e-05 3.16227766017e-05
+3.16227766017e-05 3.16227766017e-05
 1.1982711907 0.0364046327617
-0 0
+3.16227766017e-05 3.16227766017e-05
 0.419572460161 0.0305141645641
 0.041584810065 0.0107945454485
-0 0
+3.16227766017e-05 3.16227766017e-05
 0.0994444823913 0.0160676852795
 0.141802949285 0.0172980690696
 0.326026838995 0.0313959485062
-0 0
+3.16227766017e-05 3.16227766017e-05
 0.0245775729647 0.00523247199426
 0.0150479718966 0.00440827257686
 0.0160819411451 0.00478955115253
@@ -33,25 +33,31 @@ $ok << EOD
 0.080557125088 0.00628537233959
 0.323541507807 0.00527991875233
 0.029494718602 0.00165527490211
-0 0
+3.16227766017e-05 3.16227766017e-05
 0.0419463087248 0.00224096779657
 0.261748281954 0.0461793924899
 15.8469458248 0.432350973289
-0 0
+3.16227766017e-05 3.16227766017e-05
 4.20891768761 0.0575773103636
-0 0
+3.16227766017e-05 3.16227766017e-05
 11.0908427581 0.548676539499
 0.0524120603427 0.0233464941382
 EOD
 set title "thm:bcvbias: AC value bias under weak OLC (40 instances)"
-set xlabel "bound: gamma eps / ((1-gamma)(1-(1-eps) gamma^h))  (thm:bcvbias)"
-set ylabel "actual: max_s abs(V_ac - Vhat_ac)"
+set xlabel "bound: gamma eps / ((1-gamma)(1-(1-eps) gamma^h))  (thm:bcvbias)\n[log scale; 9 zero values drawn at the tick 0]"
+set ylabel "actual: max_s abs(V_ac - Vhat_ac)\n[log scale; 9 zero values drawn at the tick 0]"
+set logscale xy
+set format xy '%g'
+set xtics add ("0" 3.16227766017e-05)
+set arrow from 3.16227766017e-05, graph 0 to 3.16227766017e-05, graph 1 nohead dt 3 lc rgb '#777777'
+set ytics add ("0" 3.16227766017e-05)
+set arrow from graph 0, first 3.16227766017e-05 to graph 1, first 3.16227766017e-05 nohead dt 3 lc rgb '#777777'
 set key left top box opaque
 set grid
 set size ratio -1
-set xrange [-0.633877832992:16.4808236578]
-set yrange [-0.633877832992:16.4808236578]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
+set xrange [1.99526231497e-05:25.5825243491]
+set yrange [1.99526231497e-05:25.5825243491]
+plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/thm_bcvbias.png"
 replot

@@ -43,7 +43,7 @@ set grid
 set size ratio -1
 set xrange [-40.8784509008:3.15624404109]
 set yrange [-40.8784509008:3.15624404109]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual >= bound)", $out using 1:2 with points pt 2 ps 0.8 lc rgb '#999999' title "out of scope"
+plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual >= bound)", $out using 1:2 with points pt 2 ps 0.8 lc rgb '#999999' title "out of scope"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/thm_compare.png"
 replot

@@ -3,55 +3,61 @@ set terminal svg size 960,640 dynamic noenhanced font 'Sans,12' background rgb '
 set output "reports/sweeps/thm_ddyn_con.svg"
 $ok << EOD
 1.3125 0.0614320196551
-0 0
+0.00316227766017 0.00316227766017
 0.2925 0.0308797003601
 1.3125 0.121527777778
 0.3 0.0611111111111
 0.813 0.0768846212032
-0 0
+0.00316227766017 0.00316227766017
 0.813 0.212221683909
 0.359592013889 0.030042665005
-0 0
-1.3125 0
-0 0
+0.00316227766017 0.00316227766017
+1.3125 0.00316227766017
+0.00316227766017 0.00316227766017
 0.427875 0.0384881740826
 0.15 0.01625
 0.15 0.02375
-0 0
-0.75 0
+0.00316227766017 0.00316227766017
+0.75 0.00316227766017
 0.75 0.158629115226
 0.15 0.0282716049383
 1.3125 0.379340277778
 0.813 0.0790410006017
-1.3125 0
+1.3125 0.00316227766017
 0.427875 0.0544146774913
-0 0
+0.00316227766017 0.00316227766017
 1.734375 0.360805776554
 1.3125 0.28992189007
 1.734375 0.444010416667
 1.734375 0.0839240550187
-0 0
+0.00316227766017 0.00316227766017
 0.813 0.0627376144494
 0.427875 0.0158333333333
 0.813 0.213856790622
 0.125 0.024375
 0.15 0.0105555555556
-0 0
-0 0
+0.00316227766017 0.00316227766017
+0.00316227766017 0.00316227766017
 0.15 0.024375
-0 0
+0.00316227766017 0.00316227766017
 0.2925 0.0511440317162
 0.2925 0.0284377387153
 EOD
 set title "thm:ddyn-con: near-deterministic dynamics are weakly OLC (40 instances)"
-set xlabel "bound: 3 (1 - (1-eps)^(h-1))  (thm:ddyn-con)"
-set ylabel "actual: weak eps_h-OLC of D"
+set xlabel "bound: 3 (1 - (1-eps)^(h-1))  (thm:ddyn-con)\n[log scale; 10 zero values drawn at the tick 0]"
+set ylabel "actual: weak eps_h-OLC of D\n[log scale; 13 zero values drawn at the tick 0]"
+set logscale xy
+set format xy '%g'
+set xtics add ("0" 0.00316227766017)
+set arrow from 0.00316227766017, graph 0 to 0.00316227766017, graph 1 nohead dt 3 lc rgb '#777777'
+set ytics add ("0" 0.00316227766017)
+set arrow from graph 0, first 0.00316227766017 to graph 1, first 0.00316227766017 nohead dt 3 lc rgb '#777777'
 set key left top box opaque
 set grid
 set size ratio -1
-set xrange [-0.069375:1.80375]
-set yrange [-0.069375:1.80375]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
+set xrange [0.00199526231497:2.13161479052]
+set yrange [0.00199526231497:2.13161479052]
+plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/thm_ddyn_con.png"
 replot

@@ -10,60 +10,20 @@ $s0 << EOD
 EOD
 $s1 << EOD
 0 0 0 0
-0.1 0.1 0.1 0.1
-0.2 0.2 0.2 0.2
-0.3 0.3 0.3 0.3
-0.4 0.4 0.4 0.4
-EOD
-$s2 << EOD
-0 0 0 0
 0.1 0.9 0.9 0.9
 0.2 1.8 1.8 1.8
 0.3 2.7 2.7 2.7
 0.4 3.6 3.6 3.6
 EOD
-$s3 << EOD
-0 0 0 0
-0.1 0.9 0.9 0.9
-0.2 1.8 1.8 1.8
-0.3 2.7 2.7 2.7
-0.4 3.6 3.6 3.6
-EOD
-$s4 << EOD
-0 0 0 0
-0.1 0.1 0.1 0.1
-0.2 0.2 0.2 0.2
-0.3 0.3 0.3 0.3
-0.4 0.4 0.4 0.4
-EOD
-$s5 << EOD
-0 0 0 0
-0.1 0.1 0.1 0.1
-0.2 0.2 0.2 0.2
-0.3 0.3 0.3 0.3
-0.4 0.4 0.4 0.4
-EOD
-$s6 << EOD
-0 0 0 0
-0.1 0.9 0.9 0.9
-0.2 1.8 1.8 1.8
-0.3 2.7 2.7 2.7
-0.4 3.6 3.6 3.6
-EOD
-$s7 << EOD
-0 0 0 0
-0.1 0.9 0.9 0.9
-0.2 1.8 1.8 1.8
-0.3 2.7 2.7 2.7
-0.4 3.6 3.6 3.6
-EOD
-set title "thm:lottery: AC Q-learning under weak OLC only"
 set xlabel "c: the gap parameter"
 set ylabel "V*(A) - V+_ac(A)  (thm:lottery)"
-set key outside right top box
 set grid
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
-plot $s0 using 1:2 with lines lw 2 lc 1 title "bound, h=2, gamma=1/2, eps=1/10", $s0 using 1:4 with points pt 7 ps 0.9 lc 1 notitle, $s1 using 1:2 with lines lw 2 lc 2 title "bound, h=2, gamma=1/2, eps=2/5", $s1 using 1:4 with points pt 7 ps 0.9 lc 2 notitle, $s2 using 1:2 with lines lw 2 lc 3 title "bound, h=2, gamma=9/10, eps=1/10", $s2 using 1:4 with points pt 7 ps 0.9 lc 3 notitle, $s3 using 1:2 with lines lw 2 lc 4 title "bound, h=2, gamma=9/10, eps=2/5", $s3 using 1:4 with points pt 7 ps 0.9 lc 4 notitle, $s4 using 1:2 with lines lw 2 lc 5 title "bound, h=3, gamma=1/2, eps=1/10", $s4 using 1:4 with points pt 7 ps 0.9 lc 5 notitle, $s5 using 1:2 with lines lw 2 lc 6 title "bound, h=3, gamma=1/2, eps=2/5", $s5 using 1:4 with points pt 7 ps 0.9 lc 6 notitle, $s6 using 1:2 with lines lw 2 lc 7 title "bound, h=3, gamma=9/10, eps=1/10", $s6 using 1:4 with points pt 7 ps 0.9 lc 7 notitle, $s7 using 1:2 with lines lw 2 lc 8 title "bound, h=3, gamma=9/10, eps=2/5", $s7 using 1:4 with points pt 7 ps 0.9 lc 8 notitle, NaN with points pt 7 lc rgb 'black' title 'actual (points)'
+set title "thm:lottery: AC Q-learning under weak OLC only"
+set key below box maxcols 1
+set bmargin 9
+set label 101 "line: bound; marker: actual; each in its series' colour" at screen 0.99, screen 0.11 right
+plot NaN with linespoints lw 2 pt 7 ps 1 lc rgb '#1f77b4' title "h=2 or 3, gamma=1/2, eps=1/10 or 2/5 (4 coinciding curves)", $s0 using 1:2 with lines lw 2 lc rgb '#1f77b4' notitle, $s0 using 1:4 with points pt 7 ps 1 lc rgb '#1f77b4' notitle, NaN with linespoints lw 2 pt 5 ps 1 lc rgb '#d62728' title "h=2 or 3, gamma=9/10, eps=1/10 or 2/5 (4 coinciding curves)", $s1 using 1:2 with lines lw 2 lc rgb '#d62728' notitle, $s1 using 1:4 with points pt 5 ps 1 lc rgb '#d62728' notitle
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/thm_lottery.png"
 replot

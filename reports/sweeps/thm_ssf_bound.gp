@@ -2,46 +2,52 @@
 set terminal svg size 960,640 dynamic noenhanced font 'Sans,12' background rgb 'white'
 set output "reports/sweeps/thm_ssf_bound.svg"
 $ok << EOD
-34.0938320178 0
-267.270319995 0
-0 0
-2.55373747378 0
-4.75348053138 0
-0.000470556779955 0
-9.50869565217 0
-3.72854502888 0
-4.80169019495 0
-0.0638392520921 0
-0.308873630532 0
-0.00307627147185 0
-0.333333333333 0
-0.346898848957 0
-1.3777534058 0
-1.42976588629 0
-0 0
-7.95317172488e-05 0
-0.741284457568 0
-0 0
-0.00105235041505 0
-2.34417371401 0
-0 0
-0.0512613630077 0
-0.0728895005368 0
-7.34187240954 0
-0.0666000823225 0
-0.449992314449 0
-1.0270304213 0
-92.4704402446 0
+34.0938320178 3.16227766017e-06
+267.270319995 3.16227766017e-06
+3.16227766017e-06 3.16227766017e-06
+2.55373747378 3.16227766017e-06
+4.75348053138 3.16227766017e-06
+0.000470556779955 3.16227766017e-06
+9.50869565217 3.16227766017e-06
+3.72854502888 3.16227766017e-06
+4.80169019495 3.16227766017e-06
+0.0638392520921 3.16227766017e-06
+0.308873630532 3.16227766017e-06
+0.00307627147185 3.16227766017e-06
+0.333333333333 3.16227766017e-06
+0.346898848957 3.16227766017e-06
+1.3777534058 3.16227766017e-06
+1.42976588629 3.16227766017e-06
+3.16227766017e-06 3.16227766017e-06
+7.95317172488e-05 3.16227766017e-06
+0.741284457568 3.16227766017e-06
+3.16227766017e-06 3.16227766017e-06
+0.00105235041505 3.16227766017e-06
+2.34417371401 3.16227766017e-06
+3.16227766017e-06 3.16227766017e-06
+0.0512613630077 3.16227766017e-06
+0.0728895005368 3.16227766017e-06
+7.34187240954 3.16227766017e-06
+0.0666000823225 3.16227766017e-06
+0.449992314449 3.16227766017e-06
+1.0270304213 3.16227766017e-06
+92.4704402446 3.16227766017e-06
 EOD
 set title "thm:ssf-bound: closed-loop execution without stochastic shortcuts (30 instances)"
-set xlabel "bound: alpha/((1-gamma)^2 (1-gamma^h(1-alpha))) + theta gamma^h/((1-gamma)(1-gamma^h))  (thm:ssf-bound)"
-set ylabel "actual: max_s V* - V-bullet"
+set xlabel "bound: alpha/((1-gamma)^2 (1-gamma^h(1-alpha))) + theta gamma^h/((1-gamma)(1-gamma^h))  (thm:ssf-bound)\n[log scale; 4 zero values drawn at the tick 0]"
+set ylabel "actual: max_s V* - V-bullet\n[log scale; 30 zero values drawn at the tick 0]"
+set logscale xy
+set format xy '%g'
+set xtics add ("0" 3.16227766017e-06)
+set arrow from 3.16227766017e-06, graph 0 to 3.16227766017e-06, graph 1 nohead dt 3 lc rgb '#777777'
+set ytics add ("0" 3.16227766017e-06)
+set arrow from graph 0, first 3.16227766017e-06 to graph 1, first 3.16227766017e-06 nohead dt 3 lc rgb '#777777'
 set key left top box opaque
 set grid
 set size ratio -1
-set xrange [-10.6908127998:277.961132795]
-set yrange [-10.6908127998:277.961132795]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
+set xrange [1.99526231497e-06:529.69852423]
+set yrange [1.99526231497e-06:529.69852423]
+plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/thm_ssf_bound.png"
 replot

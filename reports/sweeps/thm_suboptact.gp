@@ -5,28 +5,28 @@ $ok << EOD
 6.39498432602 1.35931579285
 39.6408361237 4.12036502152
 1.18527576496 0.124988644431
-17.9692013373 0
+17.9692013373 0.00316227766017
 4.6919578499 0.0365446407598
 18.9157077454 1.49515090575
-9.49657804349 0
+9.49657804349 0.00316227766017
 0.352078627952 0.0217298791105
-0 0
+0.00316227766017 0.00316227766017
 2.38952536825 0.105456406784
 0.352078627952 0.0495056803569
 6.81350048216 0.0302646396396
 1.57479231996 0.0553760959852
-3.27774602402 0
-2.49321968229 0
-0 0
-4.54827030967 0
+3.27774602402 0.00316227766017
+2.49321968229 0.00316227766017
+0.00316227766017 0.00316227766017
+4.54827030967 0.00316227766017
 4.07986262178 0.0803845645014
 0.615575699468 0.0798343081347
 3.61155226282 0.117993241738
-0 0
+0.00316227766017 0.00316227766017
 0.541490341614 0.0923246358151
 2.45594292273 0.0697542233141
 1.13383945142 0.16225000597
-2.56936428133 0
+2.56936428133 0.00316227766017
 0.615575699468 0.109435643862
 38.8430740284 0.751179840113
 0.221977775062 0.0269026384986
@@ -34,14 +34,20 @@ $ok << EOD
 5.5286768207 0.421673143667
 EOD
 set title "thm:suboptact: AC Q-learning under strong OLC (30 instances)"
-set xlabel "bound: eps gamma/(1-gamma) [2/(1-(1-2eps) gamma^h) + 1/(1-(1-eps) gamma^h)]  (thm:suboptact)"
-set ylabel "actual: max_s V* - V+_ac"
+set xlabel "bound: eps gamma/(1-gamma) [2/(1-(1-2eps) gamma^h) + 1/(1-(1-eps) gamma^h)]  (thm:suboptact)\n[log scale; 3 zero values drawn at the tick 0]"
+set ylabel "actual: max_s V* - V+_ac\n[log scale; 9 zero values drawn at the tick 0]"
+set logscale xy
+set format xy '%g'
+set xtics add ("0" 0.00316227766017)
+set arrow from 0.00316227766017, graph 0 to 0.00316227766017, graph 1 nohead dt 3 lc rgb '#777777'
+set ytics add ("0" 0.00316227766017)
+set arrow from graph 0, first 0.00316227766017 to graph 1, first 0.00316227766017 nohead dt 3 lc rgb '#777777'
 set key left top box opaque
 set grid
 set size ratio -1
-set xrange [-1.58563344495:41.2264695686]
-set yrange [-1.58563344495:41.2264695686]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
+set xrange [0.00199526231497:55.2164547243]
+set yrange [0.00199526231497:55.2164547243]
+plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/thm_suboptact.png"
 replot
