@@ -208,7 +208,7 @@ std::string tightness_script(const Sweep& sweep, const CsvTable& table, const st
   const std::size_t entries = names.size() + (sweep.has_target ? 1 : 0);
   const bool key_below = longest > 55;
   body += key_below ? "set key below box maxcols 1\nset bmargin " + std::to_string(entries + 6 + caption_lines) + "\n"
-                    : "set key outside right top box\nset bmargin " + std::to_string(4 + caption_lines) + "\n";
+                    : "set key outside right top box width 1\nset bmargin " + std::to_string(4 + caption_lines) + "\n";
   // Bottom right, clear of a long y label; above a key under the graph (a key row is about 0.03 of the height).
   const double caption_y = 0.02 + 0.025 * (caption_lines - 1) + (key_below ? 0.03 * (entries + 1) : 0.0);
   body += "set label 101 " + literal(caption) + " at screen 0.99, screen " + fmt(caption_y) + " right\n";

@@ -84,7 +84,7 @@ set ylabel "V*(X0) - V*_ac(X0)  (corollary:vbtight)"
 set grid
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
 set title "corollary:vbtight: worst-case optimality gap of AC policies"
-set key outside right top box
+set key outside right top box width 1
 set bmargin 5
 set label 101 "line: bound; marker: actual; each in its series' colour" at screen 0.99, screen 0.02 right
 plot NaN with linespoints lw 2 pt 7 ps 1 lc rgb '#1f77b4' title "h=2, gamma=1/2", $s0 using 1:2 with lines lw 2 lc rgb '#1f77b4' notitle, $s0 using 1:4 with points pt 7 ps 1 lc rgb '#1f77b4' notitle, NaN with linespoints lw 2 pt 5 ps 1 lc rgb '#d62728' title "h=2, gamma=9/10", $s1 using 1:2 with lines lw 2 lc rgb '#d62728' notitle, $s1 using 1:4 with points pt 5 ps 1 lc rgb '#d62728' notitle, NaN with linespoints lw 2 pt 9 ps 1 lc rgb '#2ca02c' title "h=3, gamma=1/2", $s2 using 1:2 with lines lw 2 lc rgb '#2ca02c' notitle, $s2 using 1:4 with points pt 9 ps 1 lc rgb '#2ca02c' notitle, NaN with linespoints lw 2 pt 11 ps 1 lc rgb '#ff7f0e' title "h=3, gamma=9/10", $s3 using 1:2 with lines lw 2 lc rgb '#ff7f0e' notitle, $s3 using 1:4 with points pt 11 ps 1 lc rgb '#ff7f0e' notitle, NaN with linespoints lw 2 pt 13 ps 1 lc rgb '#9467bd' title "h=4, gamma=1/2", $s4 using 1:2 with lines lw 2 lc rgb '#9467bd' notitle, $s4 using 1:4 with points pt 13 ps 1 lc rgb '#9467bd' notitle, NaN with linespoints lw 2 pt 15 ps 1 lc rgb '#8c564b' title "h=4, gamma=9/10", $s5 using 1:2 with lines lw 2 lc rgb '#8c564b' notitle, $s5 using 1:4 with points pt 15 ps 1 lc rgb '#8c564b' notitle

@@ -34,7 +34,7 @@ set ylabel "V*(X0) - V+_ac(X0)  (thm:suboptactight)"
 set grid
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
 set title "thm:suboptactight: worst case of AC Q-learning on off-policy data"
-set key outside right top box
+set key outside right top box width 1
 set bmargin 6
 set label 101 "line: bound; marker: actual; each in its series' colour\ndashed line: target = the closed form where the construction attains it (errata E4), else the attained value" at screen 0.99, screen 0.045 right
 plot NaN with linespoints lw 2 pt 7 ps 1 lc rgb '#1f77b4' title "h=2, gamma=1/2", $s0 using 1:2 with lines lw 2 lc rgb '#1f77b4' notitle, $s0 using 1:3 with lines dt 2 lw 1 lc rgb '#1f77b4' notitle, $s0 using 1:4 with points pt 7 ps 1 lc rgb '#1f77b4' notitle, NaN with linespoints lw 2 pt 5 ps 1 lc rgb '#d62728' title "h=2, gamma=9/10", $s1 using 1:2 with lines lw 2 lc rgb '#d62728' notitle, $s1 using 1:3 with lines dt 2 lw 1 lc rgb '#d62728' notitle, $s1 using 1:4 with points pt 5 ps 1 lc rgb '#d62728' notitle, NaN with linespoints lw 2 pt 9 ps 1 lc rgb '#2ca02c' title "h=3, gamma=1/2", $s2 using 1:2 with lines lw 2 lc rgb '#2ca02c' notitle, $s2 using 1:3 with lines dt 2 lw 1 lc rgb '#2ca02c' notitle, $s2 using 1:4 with points pt 9 ps 1 lc rgb '#2ca02c' notitle, NaN with linespoints lw 2 pt 11 ps 1 lc rgb '#ff7f0e' title "h=3, gamma=9/10", $s3 using 1:2 with lines lw 2 lc rgb '#ff7f0e' notitle, $s3 using 1:3 with lines dt 2 lw 1 lc rgb '#ff7f0e' notitle, $s3 using 1:4 with points pt 11 ps 1 lc rgb '#ff7f0e' notitle, NaN with lines dt 2 lw 1 lc rgb '#555555' title 'target (dashed, see below)'
