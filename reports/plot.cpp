@@ -245,13 +245,14 @@ std::string bound_script(const Sweep& sweep, const CsvTable& table, const std::s
   // none is negative; zeros cannot be placed on it and are drawn on the axis's
   // lower edge (the axis label says how many).
   const bool log_scale = lo >= 0 && std::isfinite(min_positive) && hi / min_positive > 100;
-  double range_lo = 0, range_hi = 0, edge = 0;
+  double range_lo = 0, range_hi = 0, edge = 0, diagonal_lo = 0;
   if (log_scale) {
     // Zeros go half a decade below the decade under the smallest positive value,
     // on a dotted line with a tick "0", apart from every drawn decade.
     const double floor_decade = std::floor(std::log10(min_positive)), log_hi = std::log10(hi);
     edge = std::pow(10.0, floor_decade - 0.5);
     range_lo = std::pow(10.0, floor_decade - 0.7);
+    diagonal_lo = std::pow(10.0, floor_decade - 0.25);
     range_hi = std::pow(10.0, log_hi + (log_hi - floor_decade) * 0.04);
   } else {
     if (hi <= lo) hi = lo + 1;
@@ -265,7 +266,10 @@ std::string bound_script(const Sweep& sweep, const CsvTable& table, const std::s
     ++zeros;
     return edge;
   };
-  std::string data, body, plot = "plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)'";
+  // On log axes the diagonal starts above the zero lines, so that it meets no zero.
+  std::string data, body,
+      plot = log_scale ? "plot sample [x=" + fmt(diagonal_lo) + ":" + fmt(range_hi) + "] x" : std::string("plot x");
+  plot += " with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)'";
   auto block = [&](const std::string& name, const std::vector<Pair>& pairs, const std::string& style,
                    const std::string& title) {
     if (pairs.empty()) return;

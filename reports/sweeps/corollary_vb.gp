@@ -47,7 +47,7 @@ set grid
 set size ratio -1
 set xrange [0.000199526231497:26.2295551964]
 set yrange [0.000199526231497:26.2295551964]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
+plot sample [x=0.00056234132519:26.2295551964] x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/corollary_vb.png"
 replot

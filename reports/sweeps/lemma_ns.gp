@@ -47,7 +47,7 @@ set grid
 set size ratio -1
 set xrange [1.99526231497e-06:2.55062074933]
 set yrange [1.99526231497e-06:2.55062074933]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual >= bound)"
+plot sample [x=5.6234132519e-06:2.55062074933] x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual >= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/lemma_ns.png"
 replot

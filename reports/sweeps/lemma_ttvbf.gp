@@ -55,7 +55,7 @@ set grid
 set size ratio -1
 set xrange [0.000199526231497:1.31825673856]
 set yrange [0.000199526231497:1.31825673856]
-plot x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
+plot sample [x=0.00056234132519:1.31825673856] x with lines dt 2 lc rgb 'black' title 'actual = bound (dashed)', $ok using 1:2 with points pt 7 ps 0.8 lc rgb '#1f77b4' title "instances (actual <= bound)"
 set terminal pngcairo size 960,640 noenhanced font 'Sans,10' background rgb 'white'
 set output "reports/sweeps/lemma_ttvbf.png"
 replot
