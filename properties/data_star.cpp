@@ -101,7 +101,8 @@ std::optional<std::string> star_closure_gap(const Mdp<S>& mdp, const DataDistrib
   for (int s : support) {
     const auto m = data_marginals(mdp, star, s, h);
     for (const auto& [next, p] : m.state.back())
-      if (p != S(0) && !inside.count(next))
+      // A terminal state needs no coverage: nothing follows it (V* = V~_ac = 0 there).
+      if (p != S(0) && !inside.count(next) && !mdp.is_terminal(next))
         return "from '" + mdp.state_names[static_cast<std::size_t>(s)] + "' D*'s segments reach '" +
                mdp.state_names[static_cast<std::size_t>(next)] + "' at s_{t+h}, outside supp(P_D*(s_t))";
   }

@@ -56,9 +56,10 @@ template <class S>
 std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
                                              const DataDistribution<S>& star, int h);
 
-// supp(P_D*(s_t)) contains every s_{t+h} of D*'s own segments, the
-// hypothesis corollary:vb and thm:suboptact need (reports/errata.md): the
-// first state outside it, with the start it is reached from.
+// supp(P_D*(s_t)) contains every s_{t+h} of D*'s own segments that is not
+// terminal, the hypothesis corollary:vb and thm:suboptact need
+// (reports/errata.md): the first state outside it, with the start it is
+// reached from.
 template <class S>
 std::optional<std::string> star_closure_gap(const Mdp<S>& mdp, const DataDistribution<S>& star, int h);
 

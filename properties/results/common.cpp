@@ -50,8 +50,9 @@ Hypothesis<S> flagged_star_optimal(const Analysis<S>& a) {
 
 template <class S>
 Hypothesis<S> star_closed(const Analysis<S>& a) {
-  return hypothesis<S>("supp(P_D*(s_t)) contains the s_{t+h} of D*'s segments (corrected, reports/errata.md)",
-                       a.star_closure_gap ? Truth::no : Truth::yes, a.star_closure_gap.value_or(""));
+  return hypothesis<S>(
+      "supp(P_D*(s_t)) contains the non-terminal s_{t+h} of D*'s segments (corrected, reports/errata.md)",
+      a.star_closure_gap ? Truth::no : Truth::yes, a.star_closure_gap.value_or(""));
 }
 
 template <class S>

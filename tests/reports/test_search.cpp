@@ -53,13 +53,14 @@ std::string stem(std::string label) {
   return label;
 }
 
+// A number as olc_search writes it ("p/q") or as olc-report/2 does ({"value": "p/q", ...}).
 Rational rational(const json& j) {
-  auto x = parse_rational(j.get<std::string>());
+  auto x = parse_rational(j.is_object() ? j.at("value").get<std::string>() : j.get<std::string>());
   if (!x) throw std::runtime_error("not a number: " + j.dump());
   return *x;
 }
 
-// olc_check's "actual": one number, or {lo, hi}.
+// olc_check's "actual": {lo, hi} (olc-report/2), or one number.
 std::pair<Rational, Rational> actual_range(const json& j) {
   if (j.is_object()) return {rational(j["lo"]), rational(j["hi"])};
   return {rational(j), rational(j)};
@@ -113,8 +114,10 @@ TEST_P(SearchFinds, ExactReevaluationIsWhatOlcCheckReports) {
   const json report = json::parse(check.out);
   const json& t = report["theorems"][label];
   EXPECT_EQ(t["hypotheses_hold"], "holds");
-  EXPECT_EQ(rational(t["bound"]), bound);
-  const auto [check_lo, check_hi] = actual_range(t["actual"]);
+  ASSERT_FALSE(t["checks"].empty());
+  const json& main_check = t["checks"][0];  // olc-report/2: the row's first inequality
+  EXPECT_EQ(rational(main_check["bound"]), bound);
+  const auto [check_lo, check_hi] = actual_range(main_check["actual"]);
   EXPECT_EQ(check_lo, lo);
   EXPECT_EQ(check_hi, hi);
   EXPECT_EQ(t["verdict"], summary["verdict"]);
