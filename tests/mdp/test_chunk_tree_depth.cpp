@@ -85,9 +85,10 @@ TEST(ChunkTreeDepth, OneStateAtAHundredThousandSteps) {
   EXPECT_EQ(leaves, 1);
   const long peak = peak_rss_mib();
   RecordProperty("peak_rss_mib", static_cast<int>(peak));
-  if (sanitized()) GTEST_SKIP() << "peak RSS " << peak << " MiB: not bounded under AddressSanitizer";
   ASSERT_GT(peak, 0) << "no VmHWM in /proc/self/status";
-  EXPECT_LT(peak, rss_bound_mib) << "peak RSS in MiB";
+  // AddressSanitizer's shadow memory and quarantine multiply the footprint;
+  // a tree quadratic in h (1.25 GB at h = 4000) would still exceed 8x the bound.
+  EXPECT_LT(peak, sanitized() ? 8 * rss_bound_mib : rss_bound_mib) << "peak RSS in MiB";
 }
 
 // Two actions: 2^h chunks, counted on supports with the memo (one node per
