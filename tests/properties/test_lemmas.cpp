@@ -455,7 +455,9 @@ TEST(LemmaOptComp, ClosedFormsIncreaseInEps) {
           const Rational b1 = bounds::bcvbias(g, h, e1), b2 = bounds::bcvbias(g, h, e2);
           ASSERT_LT(b1, b2);
           ASSERT_EQ((b2 - b1) * (1 - g) / g * (1 - (1 - e1) * gh) * (1 - (1 - e2) * gh), (1 - gh) * (e2 - e1));
-          if (b < 10) ASSERT_LT(bounds::suboptact(g, h, e1), bounds::suboptact(g, h, e2));
+          if (b < 10) {
+            ASSERT_LT(bounds::suboptact(g, h, e1), bounds::suboptact(g, h, e2));
+          }
           ++checked;
         }
   EXPECT_EQ(checked, 19 * 3 * 171);
