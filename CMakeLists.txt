@@ -73,8 +73,12 @@ foreach(layer mdp solvers properties)
 endforeach()
 set_target_properties(olc_kernel PROPERTIES EXPORT_NAME kernel)
 
+# What olc_check computes and reports (cli/check_report.hpp), shared with the
+# Python module.
+add_library(olc_check_report cli/check_report.cpp)
+target_link_libraries(olc_check_report PUBLIC olc_kernel)
 add_executable(olc_check cli/olc_check.cpp)
-target_link_libraries(olc_check PRIVATE olc_kernel olc_importers CLI11::CLI11)
+target_link_libraries(olc_check PRIVATE olc_check_report olc_importers CLI11::CLI11)
 
 # Importers (docs/importers.md): a library any tool can link, and olc_import.
 add_library(olc_importers mdp/import_common.cpp mdp/import_gymnasium.cpp mdp/import_mdptoolbox.cpp
