@@ -25,13 +25,23 @@ Rational option_number(const std::string& text, const std::string& option) {
   return *q;
 }
 
-ImportedModel import_model(const ImportRequest& o, const Rational& gamma, const NumberRules& rules) {
+using Texts = std::map<std::string, std::string>;
+
+// The contents of `path`: from `texts` when it is there, else the file's.
+std::string text_of(const std::string& path, const Texts& texts) {
+  auto it = texts.find(path);
+  return it != texts.end() ? it->second : read_text_file(path);
+}
+
+ImportedModel import_model(const ImportRequest& o, const Rational& gamma, const NumberRules& rules,
+                           const Texts& texts) {
+  auto read_text_file = [&](const std::string& path) { return text_of(path, texts); };
   if (o.format == "gymnasium") {
     if (o.files.size() != 1) throw InputError("gymnasium", "takes one file (env.P as JSON)");
     return import_gymnasium(read_text_file(o.files[0]), o.files[0], gamma, rules);
   }
   if (o.format == "mdptoolbox") {
-    if (o.files.size() == 1 && (extension(o.files[0]) == ".json" || o.files[0] == "-")) {
+    if (o.files.size() == 1 && (extension(o.files[0]) == ".json" || o.files[0] == "-" || texts.count(o.files[0]))) {
       if (!o.rewards.empty()) throw InputError("--rewards", "is for CSV input; a JSON file carries R itself");
       return import_mdptoolbox_json(read_text_file(o.files[0]), o.files[0], gamma, rules);
     }
@@ -70,7 +80,9 @@ ImportedModel import_model(const ImportRequest& o, const Rational& gamma, const 
 
 }  // namespace
 
-Instance<Rational> import_instance(const ImportRequest& o) {
+Instance<Rational> import_instance(const ImportRequest& o) { return import_instance(o, {}); }
+
+Instance<Rational> import_instance(const ImportRequest& o, const Texts& texts) {
   if (o.format != "gymnasium" && o.format != "mdptoolbox" && o.format != "prism")
     throw InputError("format", "\"" + o.format + "\" is not one of gymnasium, mdptoolbox, prism");
   if (o.gamma.empty()) throw InputError("--gamma", "is required: " + o.format + " input carries no discount");
@@ -84,9 +96,9 @@ Instance<Rational> import_instance(const ImportRequest& o) {
   data.n = o.n;
   data.initial = o.init;
   data.rules = rules;
-  ImportedModel model = import_model(o, gamma, rules);
-  if (!o.behaviour.empty()) return with_policy(model, read_text_file(o.behaviour), o.behaviour, data);
-  if (!o.episodes.empty()) return with_episodes(model, read_text_file(o.episodes), o.episodes, data);
+  ImportedModel model = import_model(o, gamma, rules, texts);
+  if (!o.behaviour.empty()) return with_policy(model, text_of(o.behaviour, texts), o.behaviour, data);
+  if (!o.episodes.empty()) return with_episodes(model, text_of(o.episodes, texts), o.episodes, data);
   return with_uniform_behaviour(model, data);
 }
 

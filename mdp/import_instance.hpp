@@ -3,6 +3,7 @@
 // olc_import writes it as olc-mdp/1; olc_check --from analyses it directly.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,9 @@ struct ImportRequest {
 // The imported MDP with its data (the uniform behaviour, a policy table or
 // episodes). Throws InputError naming the file and line, or the option.
 Instance<Rational> import_instance(const ImportRequest& request);
+// The same with some files already in memory: `texts` maps a name in
+// request.files, request.behaviour or request.episodes to its contents (the
+// Python module's arrays); a model given so is JSON.
+Instance<Rational> import_instance(const ImportRequest& request, const std::map<std::string, std::string>& texts);
 
 }  // namespace olc
