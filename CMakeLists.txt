@@ -89,6 +89,13 @@ add_executable(olc_import cli/olc_import.cpp)
 target_link_libraries(olc_import PRIVATE olc_importers olc_kernel CLI11::CLI11)
 add_subdirectory(reports)
 
+# The static libraries are linked into the Python module, a shared library.
+set_target_properties(olc_mdp olc_solvers olc_properties olc_importers olc_check_report
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The Python module olc (docs/python.md): on when pybind11 and Python's
+# development files are found.
+include(cmake/python.cmake)
+
 # Always, so that a build directory switched to BUILD_TESTING=OFF no longer
 # lists the suites it registered before (ctest then finds no tests).
 enable_testing()

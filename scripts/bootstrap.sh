@@ -23,7 +23,7 @@ case "$mode" in
 esac
 packages=(g++ cmake make libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev
           gnuplot-nox)
-[ "$mode" = tests ] && packages+=(libgtest-dev python3-jsonschema)
+[ "$mode" = tests ] && packages+=(libgtest-dev python3-jsonschema pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

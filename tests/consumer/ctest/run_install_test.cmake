@@ -3,7 +3,9 @@
 # 2. the installed package must not refer to the source or the build tree;
 # 3. tests/consumer configured with CMAKE_PREFIX_PATH=WORK_DIR/prefix must take
 #    olc from there, build, and print "N states (olc OLC_VERSION ..." for
-#    examples/components.json, N its number of states, with V* checked.
+#    examples/components.json, N its number of states, with V* checked;
+# 4. with PYTHON and PYTHON_DIR (the Python module is built): the installed
+#    package olc imports from WORK_DIR/prefix/PYTHON_DIR and analyses the example.
 foreach(var OLC_BUILD_DIR OLC_SOURCE_DIR OLC_VERSION WORK_DIR GENERATOR CXX_COMPILER)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_install_test.cmake: -D${var}=... is required")
@@ -71,4 +73,11 @@ string(REGEX MATCHALL "\nV\\*\\([^)]+\\) = -?[0-9]+(/[0-9]+)?" values "${out}")
 list(LENGTH values printed)
 if(NOT printed EQUAL states)
   message(FATAL_ERROR "olc_consumer printed ${printed} exact values V*(s), expected ${states}")
+endif()
+
+if(DEFINED PYTHON AND DEFINED PYTHON_DIR)
+  step("import the installed Python module" ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_DIR}
+       PYTHONDONTWRITEBYTECODE=1 ${PYTHON} -c
+       "import olc, sys; assert olc.__file__.startswith(sys.argv[1]), olc.__file__; r = olc.load(sys.argv[2]).analyse(); assert len(r.per_state('V_star')) == ${states}"
+       ${prefix} ${example})
 endif()

@@ -1,0 +1,16 @@
+# The package olc in <build>/python/olc: __init__.py (copied) and the
+# extension _olc (PYTHONPATH=<build>/python imports it).
+set(olc_package_dir ${PROJECT_BINARY_DIR}/python/olc)
+add_custom_command(OUTPUT ${olc_package_dir}/__init__.py
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/olc/__init__.py
+                           ${olc_package_dir}/__init__.py
+                   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/olc/__init__.py)
+add_custom_target(olc_python_package DEPENDS ${olc_package_dir}/__init__.py)
+
+pybind11_add_module(olc_python olc_module.cpp)
+target_link_libraries(olc_python PRIVATE olc_check_report olc_importers)
+set_target_properties(olc_python PROPERTIES OUTPUT_NAME _olc LIBRARY_OUTPUT_DIRECTORY ${olc_package_dir})
+add_dependencies(olc_python olc_python_package)
+
+install(TARGETS olc_python LIBRARY DESTINATION ${OLC_PYTHON_INSTALL_DIR}/olc)
+install(FILES olc/__init__.py DESTINATION ${OLC_PYTHON_INSTALL_DIR}/olc)

@@ -1,0 +1,91 @@
+"""The module gives olc_check's values: on every bundled example, each value of
+the report (every per-state value, every panel row's bound, actual and
+verdict) equals the one `olc_check --json` prints, exactly in exact mode."""
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import olc
+from conftest import EXAMPLES, compare, tool_report
+
+# The bundled examples (examples/*.json); the suite must see them all.
+MIN_EXAMPLES = 12
+
+
+def test_every_example_is_in_scope():
+    assert len(EXAMPLES) >= MIN_EXAMPLES
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.rsplit("/", 1)[-1])
+def test_exact_values_equal_olc_check(olc_check, path):
+    tool = tool_report(olc_check, path)
+    report = olc.load(path).analyse()
+    assert report.scalar == "exact"
+    # Every point of the report: per_state, the panel, the facts.
+    points = compare(tool, report.values, "exact")
+    per_state_points = compare(tool["per_state"], report.values["per_state"], "exact")
+    assert per_state_points >= len(tool["per_state"])  # at least V* at each state
+    assert points > per_state_points
+    # The per-state accessor, state by state, against the tool's p/q.
+    for quantity in tool["per_state"][report.states[0]]:
+        for state, value in zip(report.states, report.per_state(quantity)):
+            expected = tool["per_state"][state][quantity]
+            compare(expected, value, "exact", f"{state}.{quantity}")
+    # The panel: one dict per row, bound, actual, verdict, hypotheses.
+    assert [row["label"] for row in report.panel] == list(tool["theorems"])
+    truth = {"holds": True, "fails": False, "undecided": None}
+    for row in report.panel:
+        expected = tool["theorems"][row["label"]]
+        assert row["verdict"] == expected["verdict"]
+        assert row["hypotheses_hold"] is truth[expected["hypotheses_hold"]]
+        assert [(h["name"], h["holds"]) for h in row["hypotheses"]] == [
+            (h["name"], truth[h["holds"]]) for h in expected["hypotheses"]
+        ]
+        if expected["checks"]:
+            main = expected["checks"][0]
+            assert row["bound"] == Fraction(main["bound"]["value"])
+            assert row["actual"]["lo"] == Fraction(main["actual"]["lo"]["value"])
+            assert row["actual"]["hi"] == Fraction(main["actual"]["hi"]["value"])
+        else:
+            assert row["bound"] is None and row["actual"] is None
+    # Nothing is lost on the way: the report object is olc_check's.
+    assert report.json == tool
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.rsplit("/", 1)[-1])
+def test_double_values_equal_olc_check(olc_check, path):
+    tool = tool_report(olc_check, path, "--scalar", "double")
+    report = olc.analyse(path, scalar="double")
+    assert compare(tool, report.values, "double") >= len(tool["per_state"])
+    v_star = report.array("V_star")
+    assert v_star.shape == (len(report.states),)
+    assert list(v_star) == [tool["per_state"][s]["V_star"]["decimal"] for s in report.states]
+    # An interval quantity: (S, 2), NaN where the tool has null.
+    v_ac = report.array("V_ac")
+    assert v_ac.shape == (len(report.states), 2)
+    for row, state in zip(v_ac, report.states):
+        expected = tool["per_state"][state]["V_ac"]
+        if expected is None:
+            assert np.isnan(row).all()
+        else:
+            assert list(row) == [expected["lo"]["decimal"], expected["hi"]["decimal"]]
+
+
+# MPFR is the slowest scalar: two examples, one with chunk ties.
+@pytest.mark.parametrize("name", ["components.json", "thm_lottery.json"])
+def test_mpfr_values_equal_olc_check(olc_check, name):
+    path = next(p for p in EXAMPLES if p.endswith("/" + name))
+    tool = tool_report(olc_check, path, "--scalar", "mpfr", "--digits", "60")
+    report = olc.analyse(path, scalar="mpfr", digits=60)
+    assert report.json["digits"] == 60
+    assert compare(tool, report.values, "mpfr") >= len(tool["per_state"])
+
+
+def test_dict_and_file_give_the_same_report():
+    path = next(p for p in EXAMPLES if p.endswith("/components.json"))
+    from_file = olc.load(path)
+    from_dict = olc.from_dict(from_file.to_dict())
+    assert (from_dict.states, from_dict.gamma, from_dict.h) == (from_file.states, from_file.gamma, from_file.h)
+    assert from_dict.analyse().json == from_file.analyse().json
