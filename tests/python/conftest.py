@@ -37,6 +37,17 @@ def tool_report(olc_check, path, *options):
     return json.loads(out)
 
 
+def without_version(report):
+    """A report without its "version": olc_check and the module may have been
+    linked at different commits."""
+    return {k: v for k, v in report.items() if k != "version"}
+
+
+def same_report(module, tool):
+    assert module["version"]["olc"] == tool["version"]["olc"]
+    return without_version(module) == without_version(tool)
+
+
 # The number each scalar's point text stands for, read independently of the
 # module: p/q exactly, MPFR's printed digits exactly, the double it reads back to.
 TEXT_TO_NUMBER = {"exact": Fraction, "mpfr": Decimal, "double": float}

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import olc
-from conftest import EXAMPLES, compare, tool_report
+from conftest import EXAMPLES, compare, same_report, tool_report, without_version
 
 # The bundled examples (examples/*.json); the suite must see them all.
 MIN_EXAMPLES = 12
@@ -24,7 +24,7 @@ def test_exact_values_equal_olc_check(olc_check, path):
     report = olc.load(path).analyse()
     assert report.scalar == "exact"
     # Every point of the report: per_state, the panel, the facts.
-    points = compare(tool, report.values, "exact")
+    points = compare(without_version(tool), without_version(report.values), "exact")
     per_state_points = compare(tool["per_state"], report.values["per_state"], "exact")
     assert per_state_points >= len(tool["per_state"])  # at least V* at each state
     assert points > per_state_points
@@ -51,14 +51,14 @@ def test_exact_values_equal_olc_check(olc_check, path):
         else:
             assert row["bound"] is None and row["actual"] is None
     # Nothing is lost on the way: the report object is olc_check's.
-    assert report.json == tool
+    assert same_report(report.json, tool)
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.rsplit("/", 1)[-1])
 def test_double_values_equal_olc_check(olc_check, path):
     tool = tool_report(olc_check, path, "--scalar", "double")
     report = olc.analyse(path, scalar="double")
-    assert compare(tool, report.values, "double") >= len(tool["per_state"])
+    assert compare(without_version(tool), without_version(report.values), "double") >= len(tool["per_state"])
     v_star = report.array("V_star")
     assert v_star.shape == (len(report.states),)
     assert list(v_star) == [tool["per_state"][s]["V_star"]["decimal"] for s in report.states]
@@ -80,7 +80,7 @@ def test_mpfr_values_equal_olc_check(olc_check, name):
     tool = tool_report(olc_check, path, "--scalar", "mpfr", "--digits", "60")
     report = olc.analyse(path, scalar="mpfr", digits=60)
     assert report.json["digits"] == 60
-    assert compare(tool, report.values, "mpfr") >= len(tool["per_state"])
+    assert compare(without_version(tool), without_version(report.values), "mpfr") >= len(tool["per_state"])
 
 
 def test_dict_and_file_give_the_same_report():
