@@ -26,11 +26,11 @@ SCALARS = ("exact", "rational", "mpfr", "double")
 
 
 def _json_default(x):
-    """Fractions (and numpy scalars) as the reader's exact text."""
+    """Fractions as the reader's exact text; numpy arrays and scalars as lists and numbers."""
     if isinstance(x, Fraction):
         return str(x)  # "p/q" or an integer: olc-mdp/1 reads it exactly
-    if hasattr(x, "item"):  # a numpy scalar
-        return x.item()
+    if hasattr(x, "tolist"):
+        return x.tolist()
     raise TypeError(f"{type(x).__name__} is not a number olc can read")
 
 
