@@ -5,6 +5,12 @@ add_library(olc_reports sweep.cpp sweeps_bias.cpp sweeps_suboptimality.cpp sweep
 add_library(olc::reports ALIAS olc_reports)
 target_link_libraries(olc_reports PUBLIC olc_kernel)
 set_target_properties(olc_reports PROPERTIES EXPORT_NAME reports)
+# thm:ssf-bound's sweep perturbs the instance olc_search found hardest
+# (reports/search/thm_ssf_bound.json): compiled in, so that olc_sweep needs no source tree.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/search/thm_ssf_bound.json OLC_SSF_SEARCH_JSON)
+configure_file(ssf_search_instance.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/reports/ssf_search_instance.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS search/thm_ssf_bound.json)
+target_include_directories(olc_reports PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(olc_sweep ${PROJECT_SOURCE_DIR}/cli/olc_sweep.cpp)
 target_link_libraries(olc_sweep PRIVATE olc_reports CLI11::CLI11)

@@ -3,9 +3,13 @@
 #include <random>
 
 #include "constructions/prop_comparetight.hpp"
+#include "constructions/thm_optvar_covered_loop.hpp"
 #include "constructions/thm_optvartight.hpp"
+#include "mdp/chunk_tree.hpp"
+#include "mdp/json_io.hpp"
 #include "properties/analysis.hpp"
 #include "properties/bounds.hpp"
+#include "reports/ssf_search_instance.hpp"
 #include "reports/sweep_util.hpp"
 
 namespace olc::reports::detail {
@@ -140,61 +144,82 @@ Sweep comparetight() {
   return s;
 }
 
+// thm:optvar as corrected, on the covered castle + lottery loop
+// (constructions/thm_optvar_covered_loop.hpp): every hypothesis computed,
+// coverage included; actual equals the family's closed form, which tends to
+// the corrected bound as the closeness k grows.
 Sweep optvar() {
   Sweep s;
   s.label = "thm:optvar";
   s.title = "closed-loop AC policy under bounded optimality variability";
-  s.kind = Kind::bound;
-  s.relation = Relation::upper;
+  s.kind = Kind::tightness;
+  s.relation = Relation::equal;
+  s.has_target = true;
   s.statement =
-      "If D is a mixture of D* (collected by an optimal policy) and components D_i, every component with local "
-      "optimality variability <= theta^L given (s_t, a_t), and D with global variability <= theta^G given "
-      "(s_t, a_{t:t+h}), then for every s_t in supp(P_D*(s_t)): V*(s_t) - V-bullet(s_t) <= theta^L/(1-gamma) + "
-      "(theta^G + gamma^h min(theta^L, theta^G))/((1-gamma)(1-gamma^h)).";
-  s.actual_text = "max_s V* - V-bullet";
-  s.bound_text = "thL/(1-gamma) + (thG + gamma^h min(thL, thG))/((1-gamma)(1-gamma^h))";
-  s.columns = instance_columns();
-  s.columns.push_back({"weight_star", ColumnType::rational, "weight of D* in D"});
-  s.columns.push_back({"theta_L", ColumnType::rational, "local variability: max over components, computed"});
-  s.columns.push_back({"theta_G", ColumnType::rational, "global variability of D, computed"});
-  s.columns.push_back({"optimal", ColumnType::flag, "D* (the components flagged optimal) attains V* (computed)"});
-  s.columns.push_back(
-      {"corrected", ColumnType::rational, "(thL + thG)/((1-gamma)(1-gamma^h)), the reading that holds"});
-  s.columns.push_back({"corrected_holds", ColumnType::flag, "actual <= corrected"});
-  s.columns.push_back({"state", ColumnType::text, "the state attaining actual"});
+      "Corrected (reports/errata/thm_optvar.md): if D is a mixture of D* (collected by an optimal policy) and "
+      "components D_i, every component with local optimality variability <= theta^L given (s_t, a_t), D with "
+      "global variability <= theta^G given (s_t, a_{t:t+h}), and pi-bullet and D's segments stay in "
+      "supp(P_D*(s_t)), then for every s_t in supp(P_D*(s_t)): V*(s_t) - V-bullet(s_t) <= "
+      "(theta^L + theta^G)/((1-gamma)(1-gamma^h)). The castle + lottery loop meets every hypothesis and attains "
+      "its closed form, which tends to that bound as k grows: the corrected bound is tight.";
+  s.actual_text = "max over supp(P_D*(s_t)) of V* - V-bullet (at X)";
+  s.bound_text = "(thL + thG)/((1-gamma)(1-gamma^h)) at the computed theta^L, theta^G";
+  s.target_text = "the family's closed form (reports/errata/thm_optvar.md), > (1 - 1/k) bound";
+  s.parameters = {
+      {"h", true, "critic chunk length", "2,3"},
+      {"gamma", false, "discount", "1/2,9/10"},
+      {"thL_frac", false, "theta^L / min((1-gamma^h)/2, (gamma-gamma^h)/(2(1-gamma)))", "3/4"},
+      {"thG_frac", false, "theta^G / the same (thL_frac + thG_frac <= 1 keeps rewards in [0, 1])", "1/8"},
+      {"k", true, "closeness: delta2 = (1-gamma)/(8k), D*'s castle share 1/(8k), slack 1/(8k)", "1,2,4,8,16,32"}};
+  s.columns = {{"theta_L", ColumnType::rational, "local variability: max over components, computed"},
+               {"theta_G", ColumnType::rational, "global variability of D, computed"},
+               {"thetas_are_stated", ColumnType::flag, "computed theta^L, theta^G equal the parameters", true},
+               {"hypotheses", ColumnType::flag,
+                "every hypothesis of the corrected statement holds, coverage included (computed)", true},
+               {"near", ColumnType::flag, "actual > (1 - 1/k) bound", true},
+               {"printed", ColumnType::rational, "the bound as printed, thL/(1-gamma) + (thG + gamma^h min)/(...)"},
+               {"above_printed", ColumnType::flag, "actual > the printed bound (it is false)"},
+               {"state", ColumnType::text, "the state attaining actual"}};
+  s.x_axis = "k";
   s.notes =
-      "D = w* D* + (1-w*) (random data), w* in {3/4, 1/2, 1/4} by seed, D* a stationary optimal policy "
-      "started from every state (so the coverage that the proof uses, reports/errata/thm_optvar.md, holds: "
-      "supp(P_D*(s_t)) is every state). theta^L and theta^G by properties/variability.hpp. The errata record "
-      "instances where the stated bound fails (uncovered D*, or thL > thG/(1-gamma^h)); the column "
-      "corrected is the bound that holds.";
-  s.default_count = 30;
-  s.default_seed = 501;
-  s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
-    auto instance = random::random_instance(seed, o);
-    const auto& mdp = instance.mdp;
-    std::mt19937_64 rng(seed * 0x2545F4914F6CDD1Dull + 5);
-    const Rational weights[] = {Rational(3, 4), Rational(1, 2), Rational(1, 4)};
-    const Rational w = weights[std::uniform_int_distribution<int>(0, 2)(rng)];
-    auto star = single(optimal_component(mdp, optimal_values(mdp)));
-    instance.data = mix_with(instance.data, star.components[0], w);
-    // D* of thm:optvar: D's component flagged optimal (properties/results/thm_optvar.hpp).
+      "The castle of thm:optvartight underestimates Vhat+_ac by theta^G/(1-gamma^h) at X; a lottery state L "
+      "whose lucky corridor of h - 1 states leads back to L overestimates it by theta^L/(1-gamma^h), and the "
+      "lottery's fair price lets D* (started from every state, so the coverage holds) decline it. The ratio "
+      "actual/bound tends to 1. Column above_printed: the rows where the printed bound fails (theta^L > theta^G; "
+      "it is false with coverage too).";
+  s.check_point = [](const Point& p) {
+    std::string why = require(p.at("h") >= 2, "the theorem needs h > 1");
+    if (why.empty()) why = in_unit_interval(p, "gamma", true, true);
+    for (const char* f : {"thL_frac", "thG_frac"})
+      if (why.empty()) why = require(p.at(f) > 0 && p.at(f) <= 1, std::string(f) + " must lie in (0, 1]");
+    if (why.empty()) why = require(p.at("thL_frac") + p.at("thG_frac") <= 1, "thL_frac + thG_frac must be at most 1");
+    if (why.empty()) why = require(p.at("k") >= 1, "k must be at least 1");
+    return why;
+  };
+  s.evaluate = [](const Point& p) {
+    const int h = as_int(p.at("h")), k = as_int(p.at("k"));
+    const Rational g = p.at("gamma"), top = constructions::optvar_covered_loop_theta_top(g, h);
+    const auto q =
+        constructions::optvar_covered_loop_at_closeness(h, g, p.at("thL_frac") * top, p.at("thG_frac") * top, k);
+    const auto instance = constructions::thm_optvar_covered_loop(q);
     const auto a = compute_facts(instance);
+    // D* = the component flagged optimal (properties/results/thm_optvar.hpp).
     const auto hypotheses = results::thm_optvar_hypotheses(a);
     const auto row = results::thm_optvar(a);
     const Rational theta_l = constant(hypotheses.local_variability), theta_g = constant(hypotheses.global_variability);
-    const Rational corrected = main_check(row).bound;  // the module checks the corrected statement
     Cells c;
-    describe(instance, c);
-    put_check(row, mdp, c);
-    c["weight_star"] = w;
+    put_check(row, instance.mdp, c);
+    const Rational actual = std::get<Rational>(c["actual"]), bound = std::get<Rational>(c["bound"]);
+    const Rational printed = bounds::optvar(g, h, theta_l, theta_g);
     c["theta_L"] = theta_l;
     c["theta_G"] = theta_g;
-    c["optimal"] = holds(hypotheses.star_optimal);
-    c["corrected"] = corrected;
-    c["corrected_holds"] = main_check(row).actual.hi <= corrected;
-    c["bound"] = bounds::optvar(mdp.gamma, instance.h, theta_l, theta_g);  // as printed
-    c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(mdp);
+    c["thetas_are_stated"] = theta_l == q.theta_local && theta_g == q.theta_global;
+    c["hypotheses"] = hypotheses_hold(hypotheses);
+    c["near"] = actual > (1 - Rational(1, k)) * bound;
+    c["printed"] = printed;
+    c["above_printed"] = actual > printed;
+    c["target"] = constructions::optvar_covered_loop_gap(q);
+    c["in_scope"] = rewards_in_unit_interval(instance.mdp);
     c["note"] = interval_note(a.v_bullet, support_states(a.flagged));
     return c;
   };
@@ -282,8 +307,51 @@ Sweep optvartight() {
   return s;
 }
 
-// D = beta D* + (1 - beta) D°: D* a stationary optimal policy, D° open-loop
-// chunks (1 to 3 per state, uniform), both from every state; beta by seed.
+// The instance olc_search found hardest for thm:ssf-bound
+// (reports/search/thm_ssf_bound.json: D = beta D* + (1 - beta) D°, D° open-loop
+// chunks), redrawn by the seed: beta, D°'s chunk probabilities at each start
+// (over a subset of the chunks found), and a share of D° given to D*'s most
+// likely chunk there (which makes alpha of eq:ssf-bound-c2 positive). The MDP
+// and D* stay as found (D* optimal).
+Instance<Rational> ssf_search_family(std::uint64_t seed) {
+  auto instance = read_instance_string(ssf_search_instance_json);
+  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 13);
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
+  const Rational betas[] = {Rational(1, 2), Rational(3, 4), Rational(11, 12)};
+  const Rational shares[] = {Rational(0), Rational(1, 12), Rational(1, 6), Rational(1, 3)};
+  const Rational beta = betas[pick(3)], share = shares[pick(4)];
+  DataDistribution<Rational> star;
+  for (const auto& component : instance.data.components)
+    if (component.optimal) star.components.push_back(component);
+  for (auto& component : instance.data.components) {
+    if (component.optimal) {
+      component.weight = beta;
+      continue;
+    }
+    component.weight = 1 - beta;
+    auto& chunks = std::get<OpenLoopBehaviour<Rational>>(component.behaviour);
+    for (std::size_t st = 0; st < chunks.chunks_at.size(); ++st) {
+      auto& at = chunks.chunks_at[st];
+      if (at.empty()) continue;
+      std::vector<WeightedChunk<Rational>> redrawn;
+      for (const auto& [i, p] : random::random_distribution(rng, random::range(static_cast<int>(at.size())), 12))
+        redrawn.push_back({at[static_cast<std::size_t>(i)].actions, (1 - share) * p});
+      std::optional<ChunkLeaf<Rational>> likeliest;
+      for_each_supported_chunk(instance.mdp, star, static_cast<int>(st), instance.segment_length(),
+                               [&](const ChunkLeaf<Rational>& leaf) {
+                                 if (!likeliest || leaf.probability > likeliest->probability) likeliest = leaf;
+                               });
+      if (share != 0 && likeliest) {
+        redrawn.push_back({likeliest->actions, share});
+      } else {
+        for (auto& c : redrawn) c.probability /= 1 - share;
+      }
+      at = std::move(redrawn);
+    }
+  }
+  return instance;
+}
+
 Sweep ssf_bound() {
   Sweep s;
   s.label = "thm:ssf-bound";
@@ -305,46 +373,26 @@ Sweep ssf_bound() {
   s.columns.push_back({"open_loop_olc", ColumnType::flag, "D° is strongly OLC (eps 0, computed)"});
   s.columns.push_back({"state", ColumnType::text, "the state attaining actual"});
   s.notes =
-      "D = beta D* + (1-beta) D°, beta in {1/2, 3/4, 9/10} by seed; D* a stationary optimal policy and D° "
-      "open-loop chunks, both from every state. alpha by properties/open_loop_mix.hpp, theta by "
-      "properties/shortcuts.hpp in the discounted form the proof of lemma:ss-bound uses "
+      "The instance olc_search found hardest (reports/search/thm_ssf_bound.json, ratio 0.362: 3 states, "
+      "2 actions, h = 2, gamma = 13/20) with, by seed, beta in {1/2, 3/4, 11/12}, D°'s chunk probabilities at "
+      "each start redrawn (multiples of 1/12 over a subset of the chunks found) and a share in {0, 1/12, 1/6, "
+      "1/3} of D° moved to D*'s likeliest chunk there (so alpha > 0); the MDP and D* are kept, so D* stays "
+      "optimal (the random-instance options do not apply). alpha by properties/open_loop_mix.hpp, "
+      "theta by properties/shortcuts.hpp in the discounted form the proof of lemma:ss-bound uses "
       "(reports/errata/def_ss.md).";
   s.default_count = 30;
   s.default_seed = 601;
-  s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions& o) {
-    auto instance = random::random_instance(seed, o);
+  s.evaluate_random = [](std::uint64_t seed, const random::RandomInstanceOptions&) {
+    const auto instance = ssf_search_family(seed);
     const auto& mdp = instance.mdp;
-    const int S = mdp.num_states(), A = mdp.num_actions();
-    std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 13);
-    auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
-    const Rational betas[] = {Rational(1, 2), Rational(3, 4), Rational(9, 10)};
-    const Rational beta = betas[uniform(0, 2)];
-    Component<Rational> open;
-    open.name = "D° (open-loop chunks)";
-    open.open_loop = true;
-    open.weight = 1 - beta;
-    OpenLoopBehaviour<Rational> chunks;
-    chunks.chunks_at.resize(static_cast<std::size_t>(S));
-    for (int st = 0; st < S; ++st) {
-      open.start[st] = Rational(1, S);
-      const int count = uniform(1, 3);
-      for (int j = 0; j < count; ++j) {
-        std::vector<int> chunk;
-        for (int k = 0; k < instance.segment_length(); ++k) chunk.push_back(uniform(0, A - 1));
-        chunks.chunks_at[static_cast<std::size_t>(st)].push_back({chunk, Rational(1, count)});
-      }
-    }
-    open.behaviour = std::move(chunks);
-    auto star = optimal_component(mdp, optimal_values(mdp));
-    star.weight = beta;
-    instance.data.components = {star, open};
-    for (std::size_t i = 0; i < instance.data.components.size(); ++i)
-      instance.data.components[i].json_path = "data.components[" + std::to_string(i) + "]";
     // D* and D°: the components flagged optimal and open_loop (properties/results/thm_ssf_bound.hpp).
     const auto a = compute_facts(instance);
     const auto hypotheses = results::thm_ssf_bound_hypotheses(a);
     Cells c;
     describe(instance, c);
+    Rational beta(0);
+    for (const auto& component : instance.data.components)
+      if (component.optimal) beta = component.weight;
     c["beta"] = beta;
     c["alpha"] = constant(hypotheses.alpha);
     c["theta"] = constant(hypotheses.shortcuts);
