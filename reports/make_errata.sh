@@ -33,7 +33,7 @@ This file is assembled from `reports/errata/<label>.md` by
 | thm:suboptactight | the construction is inconsistent (a state never defined, a silent policy, D* not strongly OLC); the corrected reading attains the closed form on part of the range; **false near gamma = 1**, where the closed form exceeds 1/(1-gamma) |
 | thm:compare | **false as written**: its stated hypotheses are not enough; holds with thm:suboptact's and a closed supp(P_D*(s_t)) |
 | thm:suboptdqc | **false as written**, with pi-bullet defined along the whole path (a deterministic counterexample that leaves supp(P_D*(s_t)) but not the data); holds when execution stays in supp(P_D*(s_t)) |
-| thm:optvar | **false as written**: the min(thL, thG) term comes from a reversed inequality, and the proof needs an unstated coverage of D*; (thL + thG)/((1-gamma)(1-gamma^h)) holds; attained only by instances without that coverage, so its tightness under coverage is open |
+| thm:optvar | **false as written**: the min(thL, thG) term comes from a reversed inequality, and the proof needs an unstated coverage of D*; (thL + thG)/((1-gamma)(1-gamma^h)) holds under that coverage and is tight there (a covered family tends to it) |
 | thm:optvartight | holds after corrections on part of its range; false where bound - sigma > 1/(1-gamma); lemma:optvar-2's V* - V*_ac >= c/(1-gamma) is false |
 | thm:ddyn-con | holds; the constant 3 can be 2 |
 | prop:comparetight | true, but the proof's construction misses its own hypothesis; a corrected construction attains it on the whole range |
