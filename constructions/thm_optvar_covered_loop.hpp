@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "constructions/thm_optvartight.hpp"
 #include "mdp/data.hpp"
 
 namespace olc::constructions {
@@ -140,16 +141,8 @@ Instance<S> thm_optvar_covered_loop(const OptvarCoveredLoopInternals<S>& in) {
   auto& mdp = instance.mdp = make_mdp<S>(states, {"0", "1", "2", "3"}, in.gamma);
   const S one(1), two(2), zero(0);
   const S& b = in.base;
-  auto castle = [&](int s, int a, const S& mass) {
-    set_transition(mdp, s, a, X, mass * (one - in.delta));
-    set_transition(mdp, s, a, Y, mass * in.delta);
-  };
-  for (int s : {X, Y})
-    for (int a : {0, 1}) castle(s, a, one);
-  set_reward(mdp, X, 0, b);
-  set_reward(mdp, X, 1, b - in.c1);
-  set_reward(mdp, Y, 1, b);
-  set_reward(mdp, Y, 0, b - in.c1);
+  auto castle = [&](int s, int a, const S& mass) { set_castle_transition(mdp, s, a, mass, in.delta); };
+  add_optvar_castle(mdp, in.delta, b, in.c1);
   auto lottery = [&](int s, int a, const S& reward) {
     set_transition(mdp, s, a, first_corridor, in.delta2);
     castle(s, a, one - in.delta2);
@@ -172,10 +165,7 @@ Instance<S> thm_optvar_covered_loop(const OptvarCoveredLoopInternals<S>& in) {
       }
 
   auto step = [&](const std::vector<std::pair<int, int>>& plays) {
-    StepPolicy<S> p;
-    p.at_state.resize(states.size());
-    for (auto [s, a] : plays) p.at_state[static_cast<std::size_t>(s)] = {{a, one}};
-    return p;
+    return deterministic_step<S>(states.size(), plays);
   };
   std::vector<std::pair<int, int>> corridor;
   for (int j = first_corridor; j < L; ++j) corridor.emplace_back(j, 3);
@@ -184,12 +174,7 @@ Instance<S> thm_optvar_covered_loop(const OptvarCoveredLoopInternals<S>& in) {
     return plays;
   };
   auto component = [&](std::string name, const S& weight, const std::vector<int>& starts) {
-    Component<S> c;
-    c.name = std::move(name);
-    c.json_path = "data.components[" + std::to_string(instance.data.components.size()) + "]";
-    c.weight = weight;
-    for (int s : starts) c.start[s] = one / S(static_cast<int>(starts.size()));
-    return c;
+    return uniform_start_component(std::move(name), weight, starts, instance.data);
   };
   std::vector<int> every_state;
   for (int s = 0; s < mdp.num_states(); ++s) every_state.push_back(s);

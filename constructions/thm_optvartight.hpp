@@ -144,6 +144,47 @@ OptvarTightInternals<S> optvar_covered_counterexample(int h, const S& gamma, con
   return in;
 }
 
+// lemma:optvar-1's castle (fig:optvartight-p1) on states X = 0, Y = 1: every
+// castle action goes to X w.p. 1 - delta and Y w.p. delta; pi*(X) = 0 and
+// pi*(Y) = 1 earn b, the other action b - c1. Shared with
+// thm_optvar_covered_loop.hpp.
+template <class S>
+void set_castle_transition(Mdp<S>& mdp, int s, int a, const S& mass, const S& delta) {
+  set_transition(mdp, s, a, 0, mass * (S(1) - delta));
+  set_transition(mdp, s, a, 1, mass * delta);
+}
+
+template <class S>
+void add_optvar_castle(Mdp<S>& mdp, const S& delta, const S& b, const S& c1) {
+  for (int s : {0, 1})
+    for (int a : {0, 1}) set_castle_transition(mdp, s, a, S(1), delta);
+  set_reward(mdp, 0, 0, b);
+  set_reward(mdp, 0, 1, b - c1);
+  set_reward(mdp, 1, 1, b);
+  set_reward(mdp, 1, 0, b - c1);
+}
+
+// One deterministic step of a Markov behaviour: (state, action) pairs.
+template <class S>
+StepPolicy<S> deterministic_step(std::size_t num_states, const std::vector<std::pair<int, int>>& plays) {
+  StepPolicy<S> p;
+  p.at_state.resize(num_states);
+  for (auto [s, a] : plays) p.at_state[static_cast<std::size_t>(s)] = {{a, S(1)}};
+  return p;
+}
+
+// A component of `data` (its next one) starting uniformly at `starts`.
+template <class S>
+Component<S> uniform_start_component(std::string name, const S& weight, const std::vector<int>& starts,
+                                     const DataDistribution<S>& data) {
+  Component<S> c;
+  c.name = std::move(name);
+  c.json_path = "data.components[" + std::to_string(data.components.size()) + "]";
+  c.weight = weight;
+  for (int s : starts) c.start[s] = S(1) / S(static_cast<int>(starts.size()));
+  return c;
+}
+
 template <class S>
 Instance<S> thm_optvartight(const OptvarTightInternals<S>& in) {
   const int h = in.h;
@@ -155,17 +196,9 @@ Instance<S> thm_optvartight(const OptvarTightInternals<S>& in) {
   auto& mdp = instance.mdp = make_mdp<S>(states, {"0", "1", "2", "3"}, in.gamma);
   const S one(1), two(2), zero(0);
   const S& b = in.base;
-  auto castle = [&](int s, int a, const S& mass) {
-    set_transition(mdp, s, a, X, mass * (one - in.delta));
-    set_transition(mdp, s, a, Y, mass * in.delta);
-  };
+  auto castle = [&](int s, int a, const S& mass) { set_castle_transition(mdp, s, a, mass, in.delta); };
   // Castle (fig:optvartight-p1): pi*(X) = 0, pi*(Y) = 1 earn b; the other action b - c1.
-  for (int s : {X, Y})
-    for (int a : {0, 1}) castle(s, a, one);
-  set_reward(mdp, X, 0, b);
-  set_reward(mdp, X, 1, b - in.c1);
-  set_reward(mdp, Y, 1, b);
-  set_reward(mdp, Y, 0, b - in.c1);
+  add_optvar_castle(mdp, in.delta, b, in.c1);
   // Flower (fig:optvartight-p2a): X --2--> and Y --3--> the node r = (1-c2)/2,
   // which reaches C~ w.p. delta2; X --3--> and Y --2--> the node r = 0.
   for (auto [s, a] : {std::pair{X, 2}, std::pair{Y, 3}}) {
@@ -194,19 +227,11 @@ Instance<S> thm_optvartight(const OptvarTightInternals<S>& in) {
     for (int a = 0; a < 4; ++a)
       if (!mdp.available(s, a)) castle(s, a, one);
 
-  auto step = [&](std::initializer_list<std::pair<int, int>> plays) {
-    StepPolicy<S> p;
-    p.at_state.resize(states.size());
-    for (auto [s, a] : plays) p.at_state[static_cast<std::size_t>(s)] = {{a, one}};
-    return p;
+  auto step = [&](const std::vector<std::pair<int, int>>& plays) {
+    return deterministic_step<S>(states.size(), plays);
   };
-  auto component = [&](std::string name, const S& weight, std::initializer_list<int> starts) {
-    Component<S> c;
-    c.name = std::move(name);
-    c.json_path = "data.components[" + std::to_string(instance.data.components.size()) + "]";
-    c.weight = weight;
-    for (int s : starts) c.start[s] = one / S(static_cast<int>(starts.size()));
-    return c;
+  auto component = [&](std::string name, const S& weight, const std::vector<int>& starts) {
+    return uniform_start_component(std::move(name), weight, starts, instance.data);
   };
   Component<S> star = in.star_everywhere ? component("D* (optimal)", in.alpha * (one - in.varsigma), {X, Y, C, D, XT})
                                          : component("D* (optimal)", in.alpha * (one - in.varsigma), {X, Y});

@@ -75,7 +75,9 @@ TEST(ThmOptvarCoveredLoop, TendsToTheCorrectedBound) {
           EXPECT_GT(ratio, 1 - Rational(1, k));
           if (k == 256) worst_ratio = std::min(worst_ratio, ratio);
           // With coverage the printed bound fails wherever (1 - 1/k) corrected reaches it (thL > thG, k large).
-          if ((1 - Rational(1, k)) * m.corrected >= m.stated) EXPECT_GT(gap, m.stated);
+          if ((1 - Rational(1, k)) * m.corrected >= m.stated) {
+            EXPECT_GT(gap, m.stated);
+          }
           if (gap > m.stated) ++above_stated;
           ++instances;
         }
