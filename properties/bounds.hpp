@@ -63,7 +63,8 @@ S optvar(const S& gamma, int h, const S& theta_local, const S& theta_global) {
 }
 
 // thm:optvar as corrected (reports/errata.md): the stated min(thL, thG) term
-// is false; (thL + thG)/((1-gamma)(1-gamma^h)) holds and is attained.
+// is false; (thL + thG)/((1-gamma)(1-gamma^h)) holds and is tight (approached
+// under coverage by constructions/thm_optvar_covered_loop.hpp).
 template <class S>
 S optvar_corrected(const S& gamma, int h, const S& theta_local, const S& theta_global) {
   return (theta_local + theta_global) / ((S(1) - gamma) * (S(1) - power(gamma, h)));
