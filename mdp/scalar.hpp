@@ -3,8 +3,17 @@
 // MPFR floats of run-time precision, or double.
 #pragma once
 
+// GCC 12 warns falsely (-Wrestrict, GCC bug 105329) in Boost's
+// format_float_string, which mpfr's str() instantiates; the code is Boost's.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include <boost/multiprecision/gmp.hpp>
 #include <boost/multiprecision/mpfr.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <cmath>
 #include <optional>
 #include <stdexcept>

@@ -38,9 +38,19 @@ struct Recorded {
 
 namespace recorded_detail {
 
-inline std::string name(char prefix, int i) { return std::string(1, prefix) + std::to_string(i); }
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on a literal + std::string&&.
+inline std::string name(char prefix, int i) {
+  std::string out(1, prefix);
+  out += std::to_string(i);
+  return out;
+}
 
-inline std::string fraction(int p, int q) { return std::to_string(p) + "/" + std::to_string(q); }
+inline std::string fraction(int p, int q) {
+  std::string out = std::to_string(p);
+  out += '/';
+  out += std::to_string(q);
+  return out;
+}
 
 }  // namespace recorded_detail
 

@@ -24,19 +24,35 @@ namespace {
 
 std::string show(const Q& x) { return to_text(x); }
 std::string show(int x) { return std::to_string(x); }
-std::string show(const std::pair<int, int>& x) { return "(" + show(x.first) + "," + show(x.second) + ")"; }
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on a literal + std::string&&.
+std::string show(const std::pair<int, int>& x) {
+  std::string out = "(";
+  out += show(x.first);
+  out += ',';
+  out += show(x.second);
+  return out += ')';
+}
 template <class T>
 std::string show(const std::vector<T>& v) {
   std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? " " : "") + show(v[i]);
-  return out + "]";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) out += ' ';
+    out += show(v[i]);
+  }
+  return out += ']';
 }
 template <class K, class V>
 std::string show(const std::map<K, V>& m) {
   std::string out = "{";
   bool first = true;
-  for (const auto& [k, v] : m) out += (first ? "" : ", ") + show(k) + ": " + show(v), first = false;
-  return out + "}";
+  for (const auto& [k, v] : m) {
+    if (!first) out += ", ";
+    out += show(k);
+    out += ": ";
+    out += show(v);
+    first = false;
+  }
+  return out += '}';
 }
 
 // Collects the differences of one instance.
