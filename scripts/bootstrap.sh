@@ -2,26 +2,32 @@
 # Installs the Debian packages olc needs (only those missing), then configures
 # and builds it in ./build. Run as root on Debian 12 (or with sudo available).
 #
-#   scripts/bootstrap.sh tools   olc_check and olc_sweep only (BUILD_TESTING=OFF,
-#                                no GoogleTest needed)
+#   scripts/bootstrap.sh check   olc_check only: the quickest way to a first result
+#                                (BUILD_TESTING=OFF, no GoogleTest needed)
+#   scripts/bootstrap.sh tools   every tool: olc_check, olc_sweep, olc_import, olc_search
+#                                (BUILD_TESTING=OFF)
 #   scripts/bootstrap.sh tests   everything, with the test suites (BUILD_TESTING=ON);
 #                                the default when no mode is given
 #
-# Both modes use the same build directory: switching reconfigures it and
-# rebuilds only what changed. CMAKE_BUILD_PARALLEL_LEVEL sets the number of
-# parallel jobs (default: the number of processors).
+# All modes use the same build directory: switching reconfigures it and
+# rebuilds only what changed. A new build directory uses Ninja (it compiles a
+# library's objects while the layer below still builds; Make waits for it); an
+# existing one keeps its generator. CMAKE_BUILD_PARALLEL_LEVEL sets the number
+# of parallel jobs (default: the number of processors).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-tests}"
+targets=()
 case "$mode" in
+  check) testing=OFF targets=(--target olc_check) ;;
   tools) testing=OFF ;;
   tests) testing=ON ;;
   *)
-    echo "usage: $0 [tools|tests]" >&2
+    echo "usage: $0 [check|tools|tests]" >&2
     exit 2
     ;;
 esac
-packages=(g++ cmake make libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev
+packages=(g++ cmake make ninja-build libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev
           gnuplot-nox)
 [ "$mode" = tests ] && packages+=(libgtest-dev python3-jsonschema)
 missing=()
@@ -34,5 +40,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING="$testing" >&2
-cmake --build build -j "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}" >&2
+generator=()
+[ -f build/CMakeCache.txt ] || generator=(-G Ninja)
+cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING="$testing" >&2
+cmake --build build "${targets[@]}" -j "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}" >&2
