@@ -255,11 +255,13 @@ void print_summary(std::ostream& out, const Sweep& sweep, const Summary& s) {
   out << "\n";
 }
 
-// A violation or a failed row outranks a row stopped at a limit (out of
+// Only a violation is a counterexample (exit 3). A row that failed to compute
+// is a failure of olc (exit 1), and outranks a row stopped at a limit (out of
 // memory, the chunk limit), which is a limit like --max-rows: exit 2.
 int status_of(const Summary& s) {
   if (s.interrupted) return exit_interrupted;
-  if (s.violations || s.errors) return exit_violated;
+  if (s.violations) return exit_violated;
+  if (s.errors) return exit_failure;
   return s.limits ? exit_bad_usage : 0;
 }
 
@@ -422,10 +424,11 @@ int main(int argc, char** argv) {
       "meeting the hypotheses, each hypothesis constant computed on the instance (--random, --seed).\n"
       "Exact arithmetic; CSV columns: the parameters (or seed and instance size), the hypothesis constants,\n"
       "bound, actual, ratio (p/q, each with a _decimal column), in_scope, holds, note.\n"
-      "Exit status: 0 every row agrees with the statement; 1 a file, a write or gnuplot failed; 2 bad options,\n"
+      "Exit status: 0 every row agrees with the statement; 1 a file, a write or gnuplot failed, or a row failed\n"
+      "to compute (its note says \"error: ...\"; it is out of scope); 2 bad options,\n"
       "a limit exceeded (--max-rows, --timeout), out of memory, or a row stopped at a limit (its note says\n"
       "\"limit: ...\");\n"
-      "3 some row violates the statement or failed to compute; 130 interrupted (the CSV holds the rows done).\n"
+      "3 some row violates the statement (a counterexample); 130 interrupted (the CSV holds the rows done).\n"
       "Examples:\n"
       "  olc_sweep --list\n"
       "  olc_sweep thm:bcvbiastight --grid h=2,3 gamma=9/10 delta=0:1/2:1/20 -o bias.csv --plot\n"

@@ -59,11 +59,10 @@ std::string verdict(const IndexEntry& e) {
   if (s.errors) out += std::to_string(s.errors) + " rows failed to compute; ";
   if (s.limits) out += std::to_string(s.limits) + " rows stopped at a limit; ";
   if (s.interrupted) out += "interrupted; ";
-  const int checked = s.in_scope - s.errors;
   if (s.violations == 0)
-    out += "holds on all " + std::to_string(checked) + " in-scope rows";
+    out += "holds on all " + std::to_string(s.in_scope) + " in-scope rows";
   else
-    out += "**violated on " + std::to_string(s.violations) + " of " + std::to_string(checked) + " in-scope rows**";
+    out += "**violated on " + std::to_string(s.violations) + " of " + std::to_string(s.in_scope) + " in-scope rows**";
   return out;
 }
 

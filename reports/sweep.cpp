@@ -307,9 +307,11 @@ Summary run_sweep(const Sweep& sweep, const Plan& plan, const std::function<void
     } catch (const ChunkLimitError& e) {
       limit = e.what();
     } catch (const std::exception& e) {
+      // A row that failed to compute decides nothing: out of scope, no verdict.
       cells["note"] = std::string("error: ") + e.what();
       cells.erase("bound");
       cells.erase("actual");
+      cells["in_scope"] = false;
       ++summary.errors;
     }
     RowResult row;

@@ -61,14 +61,16 @@ TEST(SweepLimits, OutOfMemoryAndChunkLimitAreLimitsNotFailures) {
   EXPECT_EQ(r.summary.limits, 2);
   EXPECT_EQ(r.summary.errors, 1);
   EXPECT_EQ(r.summary.first_limit, "seed 2: out of memory");
-  // Seeds 1 and 5 hold; the failed row (seed 4) counts in scope and as not
-  // holding, as before; the two limit rows count nowhere.
-  EXPECT_EQ(r.summary.in_scope, 3);
-  EXPECT_EQ(r.summary.violations, 1);
+  // Seeds 1 and 5 hold; the failed row (seed 4) is out of scope and no
+  // violation (it decides nothing); the two limit rows count nowhere.
+  EXPECT_EQ(r.summary.in_scope, 2);
+  EXPECT_EQ(r.summary.violations, 0);
   ASSERT_EQ(r.table.rows.size(), 5u);
   EXPECT_EQ(cell(r.table, 1, "note"), "limit: out of memory");
   EXPECT_EQ(cell(r.table, 2, "note"), "limit: the data supports 9 (s_t, chunk) pairs, more than the limit of 4");
   EXPECT_EQ(cell(r.table, 3, "note"), "error: broken");
+  EXPECT_EQ(cell(r.table, 3, "in_scope"), "0");
+  EXPECT_EQ(cell(r.table, 3, "holds"), "");
   for (std::size_t row : {1u, 2u}) {
     EXPECT_EQ(cell(r.table, row, "seed"), std::to_string(row + 1));
     EXPECT_EQ(cell(r.table, row, "in_scope"), "") << row;
