@@ -1,5 +1,10 @@
 include(GoogleTest)
 
+# The suites are checks around kernel calls, and the kernel is optimised in its
+# libraries: at -O1 a suite compiles in 55-65% of the CPU time of -O3 and runs
+# as fast (measured on test_thm_optvar, test_thm_compare, test_reference).
+add_compile_options($<$<CONFIG:Release>:-O1>)
+
 # olc_test(NAME SOURCE LABELS...): one GoogleTest executable, its tests
 # discovered by ctest and labelled (ctest -L LABEL runs one result alone).
 function(olc_test name source)
