@@ -4,6 +4,8 @@
 
 #include <Eigen/Dense>
 #include <boost/multiprecision/eigen.hpp>
+#include <cmath>
+#include <limits>
 
 namespace olc {
 
@@ -57,38 +59,112 @@ SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize) {
   }
 }
 
-SemiMdpSolution<double> value_iteration(const SemiMdp<double>& model, bool maximize, double relative_target) {
-  const int n = model.size();
-  double d = 0, reward_scale = 0;
-  for (const auto& options : model.options)
-    for (const auto& o : options)
-      d = std::max(d, o.discount), reward_scale = std::max(reward_scale, std::fabs(o.reward));
-  const double target = relative_target * std::max(1.0, d < 1 ? reward_scale / (1 - d) : reward_scale);
+namespace {
+
+// The model in flat arrays (CSR): the options of state s are
+// [first_option[s], first_option[s + 1]), the successors of option o are
+// [first_next[o], first_next[o + 1]). About 12 bytes per successor, and
+// one sweep reads memory in order.
+struct FlatModel {
+  std::vector<std::size_t> first_option{0}, first_next{0};
+  std::vector<double> reward, discount, probability;
+  std::vector<int> next;
+  double largest_discount = 0, smallest_discount = 1, reward_scale = 0;
+  // Every option's successors have options themselves: then B(V + c) = BV + d c
+  // when every discount is d, which the span bounds below need.
+  bool closed = true;
+
+  explicit FlatModel(const SemiMdp<double>& model) {
+    std::size_t options = 0, successors = 0;
+    for (const auto& list : model.options) {
+      options += list.size();
+      for (const auto& o : list) successors += o.next.size();
+    }
+    first_option.reserve(model.options.size() + 1);
+    first_next.reserve(options + 1), reward.reserve(options), discount.reserve(options);
+    next.reserve(successors), probability.reserve(successors);
+    for (const auto& list : model.options) {
+      for (const auto& o : list) {
+        reward.push_back(o.reward), discount.push_back(o.discount);
+        largest_discount = std::max(largest_discount, o.discount);
+        smallest_discount = std::min(smallest_discount, o.discount);
+        reward_scale = std::max(reward_scale, std::fabs(o.reward));
+        for (const auto& [t, p] : o.next) {
+          next.push_back(t), probability.push_back(p);
+          closed = closed && !model.options[static_cast<std::size_t>(t)].empty();
+        }
+        first_next.push_back(next.size());
+      }
+      first_option.push_back(reward.size());
+    }
+  }
+  int size() const { return static_cast<int>(first_option.size()) - 1; }
+  double option_value(std::size_t o, const std::vector<double>& value) const {
+    double v = 0;
+    for (std::size_t i = first_next[o]; i < first_next[o + 1]; ++i)
+      v += probability[i] * value[static_cast<std::size_t>(next[i])];
+    return reward[o] + discount[o] * v;
+  }
+};
+
+}  // namespace
+
+SemiMdpSolution<double> value_iteration(const SemiMdp<double>& model, bool maximize, double relative_target,
+                                        const std::vector<double>* initial) {
+  const FlatModel flat(model);
+  const int n = flat.size();
+  const double d = flat.largest_discount;
+  const double target = relative_target * std::max(1.0, d < 1 ? flat.reward_scale / (1 - d) : flat.reward_scale);
+  // One discount d for every option of a closed model: with V' = BV and
+  // V' - V in [lo, hi], V' + d/(1-d) [lo, hi] contains the fixed point
+  // (MacQueen's bounds), so the midpoint is within d/(1-d) (hi - lo)/2 of it,
+  // which shrinks with the span of V' - V, in general much faster than d^k.
+  const bool span_bounds = flat.closed && d < 1 && flat.smallest_discount == d;
   SemiMdpSolution<double> solution;
   solution.value.assign(static_cast<std::size_t>(n), 0.0);
+  if (initial && initial->size() == solution.value.size())
+    for (int s = 0; s < n; ++s)  // a state without options keeps the value 0
+      if (flat.first_option[static_cast<std::size_t>(s)] != flat.first_option[static_cast<std::size_t>(s) + 1])
+        solution.value[static_cast<std::size_t>(s)] = (*initial)[static_cast<std::size_t>(s)];
   solution.choice.assign(static_cast<std::size_t>(n), 0);
   std::vector<double> next(static_cast<std::size_t>(n), 0.0);
   for (long iteration = 0;; ++iteration) {
     if ((iteration & 255) == 0) run_control().tick(256);  // progress: value-iteration sweeps
-    double change = 0;
+    double change = 0, lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
     for (int s = 0; s < n; ++s) {
-      const auto& options = model.options[static_cast<std::size_t>(s)];
-      if (options.empty()) continue;
-      double best = option_value(options[0], solution.value);
+      const std::size_t begin = flat.first_option[static_cast<std::size_t>(s)],
+                        end = flat.first_option[static_cast<std::size_t>(s) + 1];
+      if (begin == end) continue;
+      double best = flat.option_value(begin, solution.value);
       int arg = 0;
-      for (int o = 1; o < static_cast<int>(options.size()); ++o) {
-        double q = option_value(options[static_cast<std::size_t>(o)], solution.value);
-        if (maximize ? q > best : q < best) best = q, arg = o;
+      for (std::size_t o = begin + 1; o < end; ++o) {
+        double q = flat.option_value(o, solution.value);
+        if (maximize ? q > best : q < best) best = q, arg = static_cast<int>(o - begin);
       }
       next[static_cast<std::size_t>(s)] = best;
       solution.choice[static_cast<std::size_t>(s)] = arg;
-      change = std::max(change, std::fabs(best - solution.value[static_cast<std::size_t>(s)]));
+      const double difference = best - solution.value[static_cast<std::size_t>(s)];
+      change = std::max(change, std::fabs(difference));
+      lowest = std::min(lowest, difference), highest = std::max(highest, difference);
     }
     std::swap(next, solution.value);
-    double bound = d >= 1 ? change : change * d / (1 - d);
-    if (bound <= target || change == 0) {
-      solution.error_bound = bound;
-      return solution;
+    if (change == 0) return solution;
+    if (span_bounds) {
+      const double bound = d / (1 - d) * (highest - lowest) / 2;
+      if (bound <= target) {
+        const double shift = d / (1 - d) * (highest + lowest) / 2;
+        for (int s = 0; s < n; ++s)
+          if (flat.first_option[static_cast<std::size_t>(s)] != flat.first_option[static_cast<std::size_t>(s) + 1])
+            solution.value[static_cast<std::size_t>(s)] += shift;
+        solution.error_bound = bound;
+        return solution;
+      }
+    } else {
+      const double bound = d >= 1 ? change : change * d / (1 - d);
+      if (bound <= target) {
+        solution.error_bound = bound;
+        return solution;
+      }
     }
     if (iteration > 100000000) throw std::runtime_error("value iteration did not converge");
   }

@@ -76,10 +76,17 @@ bool better(const S& candidate, const S& incumbent, bool maximize, const S& tole
 template <class S>
 SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize);
 
-// Value iteration with the stopping rule |V_{k+1} - V_k| (d/(1-d)) <= target,
-// d the largest discount: then |V_{k+1} - V| <= that bound (contraction).
+// Value iteration on the model in flat (CSR) arrays, from `initial` (a
+// previous solution, say) or 0, with the stopping rule |V_{k+1} - V_k|
+// (d/(1-d)) <= target, d the largest discount: then |V_{k+1} - V| <= that
+// bound (contraction). When every option has the same discount d and none
+// leads to a state without options, the tighter span rule: MacQueen's bounds,
+// d/(1-d) (max - min of V_{k+1} - V_k) / 2 <= target, about the midpoint.
 // The target is relative to the value scale max|r| / (1 - d).
-SemiMdpSolution<double> value_iteration(const SemiMdp<double>& model, bool maximize, double relative_target = 1e-11);
+inline constexpr double value_iteration_target = 1e-11;
+SemiMdpSolution<double> value_iteration(const SemiMdp<double>& model, bool maximize,
+                                        double relative_target = value_iteration_target,
+                                        const std::vector<double>* initial = nullptr);
 
 // Compiled once per scalar in solvers/semi_mdp.cpp.
 #define OLC_SEMI_MDP_DETAIL_INSTANTIATIONS(PREFIX, S) \
