@@ -763,10 +763,13 @@ int main(int argc, char** argv) {
     } else {
       // The exact re-check of undecided rows needs the input's sums to be
       // exactly 1 (the floating modes accept them within 1e-9).
+      // Past the re-check's size limit it would not run: no second reading.
       std::optional<Instance<Rational>> strict;
-      try {
-        strict = read(limits);
-      } catch (const InputError&) {
+      if (exact.mdp.num_states() <= Limits{}.exact_recheck_max_states) {
+        try {
+          strict = read(limits);
+        } catch (const InputError&) {
+        }
       }
       const Instance<Rational>* recheck = strict ? &*strict : nullptr;
       if (options.scalar == "mpfr") {

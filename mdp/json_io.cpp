@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "mdp/text.hpp"
@@ -284,7 +285,7 @@ class Reader {
 
  private:
   const ReadOptions& options_;
-  std::map<std::string, int> state_index_, action_index_;
+  std::unordered_map<std::string, int> state_index_, action_index_;
   int length_ = 1;
   const Mdp<Rational>* mdp_ = nullptr;
   std::uint64_t transitions_ = 0;
@@ -447,9 +448,19 @@ class Reader {
     std::map<int, Rational> out;
     Rational sum(0);
     for (auto it = j.begin(); it != j.end(); ++it) {
-      std::string p = join(path, it.key());
-      int i = index(it.key(), p);
-      Rational q = probability(it.value(), p);
+      // The entry's path is built only for a message: a bad entry is read
+      // again with it (index and probability are pure), so it throws the same
+      // error at the same path.
+      int i;
+      Rational q;
+      try {
+        i = index(it.key(), path);
+        q = probability(it.value(), path);
+      } catch (const InputError&) {
+        const std::string p = join(path, it.key());
+        i = index(it.key(), p);
+        q = probability(it.value(), p);
+      }
       sum += q;
       if (q != 0) out[i] = q;
     }
