@@ -163,3 +163,35 @@ TEST(ValuesProperty, DoubleAgreesWithExactWithinItsCertifiedBound) {
     for (const auto& [s, value] : fe.V) EXPECT_NEAR(fd.V.at(s), to_double(value), fd.error_bound + 1e-12);
   }
 }
+
+// Value iteration in double (span rule where every option has one discount,
+// the contraction rule otherwise), max and min, from 0 and from a far start,
+// against exact policy iteration: within the certified error bound (plus
+// 1e-12 for the rounding of the final Bellman evaluation).
+TEST(ValuesProperty, ValueIterationWithinItsCertifiedBound) {
+  int in_scope = 0;  // instances of two states or more
+  for (std::uint64_t seed = 700; seed <= 740; ++seed) {
+    auto exact = test::random_instance(seed);
+    auto approx = convert_instance<double>(exact);
+    auto exact_model = primitive_model(exact.mdp);
+    auto model = primitive_model(approx.mdp);
+    // Every other seed: one option of state 0 a two-step option (discount
+    // gamma^2), so the model mixes discounts.
+    if (seed % 2 == 1) {
+      exact_model.options[0][0].discount *= exact.mdp.gamma;
+      model.options[0][0].discount *= approx.mdp.gamma;
+    }
+    in_scope += model.size() >= 2;
+    const std::vector<double> far(static_cast<std::size_t>(model.size()), 1e3);
+    for (bool maximize : {true, false})
+      for (const std::vector<double>* initial : {static_cast<const std::vector<double>*>(nullptr), &far}) {
+        auto e = detail::policy_iteration(exact_model, maximize);
+        auto d = detail::value_iteration(model, maximize, detail::value_iteration_target, initial);
+        const double bound = std::max(d.error_bound, certified_error(model, d.value, maximize));
+        EXPECT_GT(bound, 0.0);
+        for (int s = 0; s < model.size(); ++s)
+          EXPECT_NEAR(d.value[s], to_double(e.value[s]), bound + 1e-12) << "seed " << seed << " state " << s;
+      }
+  }
+  EXPECT_GE(in_scope, 30);
+}
