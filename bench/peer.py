@@ -149,7 +149,8 @@ def main():
     os.makedirs(workdir, exist_ok=True)
     env = dict(os.environ, PYTHONPATH=os.path.join(os.path.abspath(args.peer), "src"))
     revision = subprocess.run(["git", "-C", args.peer, "rev-parse", "HEAD"], capture_output=True, text=True)
-    print(f"peer: pymdptoolbox at {args.peer} ({revision.stdout.strip() or 'not a git work tree'})")
+    print(f"peer: pymdptoolbox at {args.peer} "
+          f"({revision.stdout.strip() or 'not a git work tree: its commit is not known here'})")
     print("olc: whole olc_check run; peer: whole process (reading the JSON in Python included) and its solve "
           "alone; x: olc / peer")
     print(f"{'states':>8} {'trans':>9} {'gamma':>5} | {'olc s':>7} {'olc MB':>7} {'B/tr':>5} | "
@@ -158,9 +159,13 @@ def main():
         for gamma in gammas:
             path = os.path.join(workdir, f"random_{n}_{gamma}.json")
             transitions = generate(path, n, gamma, seed=n)
+            limits = []  # 10^6 states pass olc_check's default input limits: raised, only then
+            if os.path.getsize(path) > 64 << 20 or transitions > 10**7:
+                limits = ["--max-input-bytes", str(2 * os.path.getsize(path)), "--max-transitions", str(2 * transitions)]
             best_olc = best_peer = None
             for _ in range(args.repeat):
-                olc = timed([args.olc_check, "--scalar", "double", "--no-chunks"] + args.olc_args.split() + [path])
+                olc = timed([args.olc_check, "--scalar", "double", "--no-chunks"] + limits + args.olc_args.split() +
+                            [path])
                 peer = timed([sys.executable, os.path.abspath(__file__), "--run-peer", path], env=env)
                 best_olc = olc if best_olc is None or olc[0] < best_olc[0] else best_olc
                 best_peer = peer if best_peer is None or peer[0] < best_peer[0] else best_peer
