@@ -60,10 +60,14 @@ auto with_instance_in_scalar(const Read& read, const ReadOptions& limits, const 
   if (settings.scalar != "exact") read_options.sum_tolerance = Rational(1, 1000000000);
   auto exact = read(read_options);
   if (settings.scalar == "exact") return visit(exact, static_cast<const Instance<Rational>*>(nullptr));
+  // Past the re-check's size limit (or without it) the re-check would not
+  // run: no second, strict reading.
   std::optional<Instance<Rational>> strict;
-  try {
-    strict = read(limits);
-  } catch (const InputError&) {
+  if (settings.exact_recheck && exact.mdp.num_states() <= Limits{}.exact_recheck_max_states) {
+    try {
+      strict = read(limits);
+    } catch (const InputError&) {
+    }
   }
   const Instance<Rational>* recheck = strict ? &*strict : nullptr;
   if (settings.scalar == "mpfr") {
