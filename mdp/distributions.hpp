@@ -110,8 +110,8 @@ S segment_weight_from(const EmpiricalBehaviour<S>& b, int start);
   PREFIX template std::string policy_path<S>(const Component<S>& c, const MarkovBehaviour<S>& b, int k);               \
   PREFIX template const ActionDistribution<S>& policy_at<S>(const Mdp<S>& mdp, const Component<S>& c,                  \
                                                             const MarkovBehaviour<S>& b, int k, int state, int start); \
-  PREFIX template [[noreturn]] void throw_blind_unavailable<S>(const Mdp<S>& mdp, const Component<S>& c, int start,    \
-                                                               int k, int state, int action, bool the_data_itself);    \
+  PREFIX template void throw_blind_unavailable<S>(const Mdp<S>& mdp, const Component<S>& c, int start, int k,          \
+                                                  int state, int action, bool the_data_itself);                        \
   PREFIX template StateDistribution<S> step_blind<S>(const Mdp<S>& mdp, const StateDistribution<S>& d, int action,     \
                                                      const Component<S>& c, int start, int k, bool the_data_itself);   \
   PREFIX template const std::vector<int>& segments_from<S>(const EmpiricalBehaviour<S>& b, int start);                 \
