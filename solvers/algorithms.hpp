@@ -147,7 +147,8 @@ namespace detail {
 template <class S>
 void add_scaled(std::vector<std::pair<int, S>>& into, const std::vector<std::pair<int, S>>& law, const S& weight) {
   for (const auto& [x, p] : law) {
-    auto it = std::find_if(into.begin(), into.end(), [&](const auto& e) { return e.first == x; });
+    // The state by value: clang 14 cannot capture a structured binding.
+    auto it = std::find_if(into.begin(), into.end(), [state = x](const auto& e) { return e.first == state; });
     if (it == into.end())
       into.push_back({x, p * weight});
     else

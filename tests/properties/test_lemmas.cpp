@@ -154,9 +154,10 @@ TEST(LemmaMvpCp, RandomFlaggedMixes) {
     ASSERT_TRUE(mix.decomposable) << "seed " << seed;
     for (const auto& [s, at] : mix.per_state) {
       std::map<std::vector<int>, ChunkLeaf<Rational>> in_d, in_star, in_open;
-      auto collect = [&](const DataDistribution<Rational>& d, auto& into) {
-        if (start_distribution(d).count(s))
-          for_each_supported_chunk(mdp, d, s, h,
+      // The start by value: clang 14 cannot capture a structured binding.
+      auto collect = [&, start = s](const DataDistribution<Rational>& d, auto& into) {
+        if (start_distribution(d).count(start))
+          for_each_supported_chunk(mdp, d, start, h,
                                    [&](const ChunkLeaf<Rational>& leaf) { into.emplace(leaf.actions, leaf); });
       };
       collect(instance.data, in_d);
