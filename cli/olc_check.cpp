@@ -795,7 +795,7 @@ int main(int argc, char** argv) {
                 << e.path << ": " << e.what() << "\n";
     return exit_bad_input;
   } catch (const ChunkLimitError& e) {
-    std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";
+    std::cerr << "olc_check: " << options.file << ": " << e.what() << chunk_limit_advice(e, "--max-chunks") << "\n";
     return exit_bad_input;
   } catch (const std::bad_alloc&) {
     std::cerr << "olc_check: " << options.file << ": out of memory; try a smaller --max-chunks, --no-chunks or "

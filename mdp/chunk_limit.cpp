@@ -24,12 +24,18 @@ std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& da
   if (total > max_chunks) {
     auto count = [&](std::uint64_t n) { return n == saturated ? std::string("more than 1.8e19") : std::to_string(n); };
     throw ChunkLimitError("the data supports " + count(total) + " (s_t, chunk) pairs (the most, " + count(largest) +
-                          ", at state '" + mdp.state_names[static_cast<std::size_t>(largest_state)] +
-                          "'), more than the limit of " + std::to_string(max_chunks) +
-                          (total > max_chunks_flag ? "; lower h (no --max-chunks reaches it)"
-                                                   : "; raise it with --max-chunks " + count(total)));
+                              ", at state " + quoted_name(mdp.state_names[static_cast<std::size_t>(largest_state)]) +
+                              "), more than the limit of " + std::to_string(max_chunks),
+                          total);
   }
   return total;
+}
+
+std::string chunk_limit_advice(const ChunkLimitError& e, const std::string& option) {
+  if (option.empty()) return "; lower h";
+  if (!e.needed) return "; raise " + option + " or lower h";
+  if (*e.needed > max_chunks_flag) return "; lower h (no " + option + " reaches it)";
+  return "; raise it with " + option + " " + std::to_string(*e.needed);
 }
 
 OLC_FOR_EACH_SCALAR(OLC_CHUNK_LIMIT_INSTANTIATIONS, )

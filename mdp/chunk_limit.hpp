@@ -3,11 +3,18 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "mdp/chunk_tree.hpp"
 #include "mdp/limits.hpp"
 
 namespace olc {
+
+// How a user of a tool raises the limit `e` reached: "; raise it with
+// OPTION N", "; lower h (no OPTION reaches it)", or "; lower h" when the
+// tool has no such option (`option` empty). Appended to e.what() where the
+// error is printed, since the option is the tool's.
+std::string chunk_limit_advice(const ChunkLimitError& e, const std::string& option);
 
 // Total supported (s_t, chunk) pairs; throws ChunkLimitError past the limit.
 template <class S>

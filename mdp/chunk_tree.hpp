@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "mdp/distributions.hpp"
@@ -29,8 +31,15 @@ struct ChunkLeaf {
   std::vector<StateDistribution<S>> rollout;
 };
 
+// A limit on supported chunks (or chunk-search prefixes) was reached. The
+// message says what was counted; how to raise the limit depends on the tool
+// (chunk_limit_advice in mdp/chunk_limit.hpp), so it is not part of it.
 struct ChunkLimitError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  // The least limit that admits the instance when it was counted; above
+  // max_chunks_flag when none the tools accept does; nullopt when unknown.
+  std::optional<std::uint64_t> needed;
+  explicit ChunkLimitError(const std::string& message, std::optional<std::uint64_t> needed_limit = std::nullopt)
+      : std::runtime_error(shortened(message, 2000)), needed(needed_limit) {}
 };
 
 namespace detail {
@@ -121,6 +130,7 @@ struct ChunkWalker {
     std::vector<ComponentFrontier<S>> frontier;
     for (const auto& [i, lambda] : mixture_given_start(data, start)) {
       const auto& c = data.components[static_cast<std::size_t>(i)];
+      require_members_cover(mdp, c, start, h);
       ComponentFrontier<S> f{i, lambda, {}, {}};
       if (std::holds_alternative<MarkovBehaviour<S>>(c.behaviour)) {
         f.forward = {{start, S(1)}};

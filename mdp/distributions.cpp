@@ -111,6 +111,26 @@ S segment_weight_from(const EmpiricalBehaviour<S>& b, int start) {
   return total;
 }
 
+template <class S>
+void require_members_cover(const Mdp<S>& mdp, const Component<S>& c, int start, int length) {
+  const auto need = static_cast<std::size_t>(length);
+  auto fail = [&](const char* what, std::size_t have) {
+    throw InputError(c.json_path, std::string(what) + " from state " +
+                                      quoted_name(mdp.state_names[static_cast<std::size_t>(start)]) + " has " +
+                                      std::to_string(have) + " actions, fewer than the " + std::to_string(length) +
+                                      " steps asked for (h or n above the max(h, n) the data was read with)");
+  };
+  if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+    for (const auto& chunk : o->chunks_at[static_cast<std::size_t>(start)])
+      if (chunk.actions.size() < need) fail("a chunk", chunk.actions.size());
+  } else if (const auto* e = std::get_if<EmpiricalBehaviour<S>>(&c.behaviour)) {
+    for (int i : segments_from(*e, start)) {
+      const auto& seg = e->segments[static_cast<std::size_t>(i)];
+      if (seg.actions.size() < need || seg.states.size() < need + 1) fail("a segment", seg.actions.size());
+    }
+  }
+}
+
 OLC_FOR_EACH_SCALAR(OLC_DISTRIBUTIONS_DETAIL_INSTANTIATIONS, )
 
 }  // namespace olc::detail
@@ -120,6 +140,7 @@ namespace olc {
 template <class S>
 SegmentMarginals<S> component_marginals(const Mdp<S>& mdp, const Component<S>& c, int start, int length,
                                         std::optional<int> first_action) {
+  detail::require_members_cover(mdp, c, start, length);
   SegmentMarginals<S> m;
   m.state_action.resize(static_cast<std::size_t>(length));
   m.state.resize(static_cast<std::size_t>(length) + 1);
@@ -177,6 +198,7 @@ SegmentMarginals<S> component_marginals(const Mdp<S>& mdp, const Component<S>& c
 template <class S>
 SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Component<S>& c, int start, int h) {
   if (!std::holds_alternative<MarkovBehaviour<S>>(c.behaviour)) {
+    detail::require_members_cover(mdp, c, start, h);
     // Actions of a chunk or a segment do not depend on the open-loop states:
     // roll each one out blind.
     SegmentMarginals<S> m;

@@ -105,6 +105,13 @@ const std::vector<int>& segments_from(const EmpiricalBehaviour<S>& b, int start)
 template <class S>
 S segment_weight_from(const EmpiricalBehaviour<S>& b, int start);
 
+// Open-loop chunks and explicit segments are stored with the length the data
+// was read with (max(h, n)); a walk `length` steps deep over those from
+// `start` reads that many actions of each. Throws InputError naming the
+// component when one is shorter (an h or n above the one the data was read with).
+template <class S>
+void require_members_cover(const Mdp<S>& mdp, const Component<S>& c, int start, int length);
+
 // Compiled once per scalar in mdp/distributions.cpp.
 #define OLC_DISTRIBUTIONS_DETAIL_INSTANTIATIONS(PREFIX, S)                                                             \
   PREFIX template std::string policy_path<S>(const Component<S>& c, const MarkovBehaviour<S>& b, int k);               \
@@ -115,7 +122,8 @@ S segment_weight_from(const EmpiricalBehaviour<S>& b, int start);
   PREFIX template StateDistribution<S> step_blind<S>(const Mdp<S>& mdp, const StateDistribution<S>& d, int action,     \
                                                      const Component<S>& c, int start, int k, bool the_data_itself);   \
   PREFIX template const std::vector<int>& segments_from<S>(const EmpiricalBehaviour<S>& b, int start);                 \
-  PREFIX template S segment_weight_from<S>(const EmpiricalBehaviour<S>& b, int start);
+  PREFIX template S segment_weight_from<S>(const EmpiricalBehaviour<S>& b, int start);                                 \
+  PREFIX template void require_members_cover<S>(const Mdp<S>& mdp, const Component<S>& c, int start, int length);
 OLC_FOR_EACH_SCALAR(OLC_DISTRIBUTIONS_DETAIL_INSTANTIATIONS, extern)
 
 }  // namespace detail

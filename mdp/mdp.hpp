@@ -34,8 +34,9 @@ struct IoError : InputError {
 // well formed (P°_D of a chunk that plays an unavailable action blind, an
 // n-step fixed point whose s_{t+n} leaves the data, ...): the analysis reports
 // it, and the results that need it, as not evaluated (docs/input-format.md).
+// Its message is one bounded line, like InputError's (names in it may hold newlines).
 struct UndefinedQuantity : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit UndefinedQuantity(const std::string& message) : std::runtime_error(shortened(message, 2000)) {}
 };
 
 template <class S>

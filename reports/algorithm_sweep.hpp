@@ -152,6 +152,8 @@ inline AlgorithmSweepResult algorithm_sweep(const Instance<Rational>& instance,
     auto attempt = [&](const std::string& what, const std::function<void()>& stage) {
       try {
         stage();
+      } catch (const ChunkLimitError& e) {  // olc_sweep has no chunk-limit option
+        note += (note.empty() ? "" : "; ") + what + ": " + e.what() + chunk_limit_advice(e, "");
       } catch (const std::exception& e) {  // UndefinedQuantity, InputError (support not closed), limits
         note += (note.empty() ? "" : "; ") + what + ": " + e.what();
       }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "mdp/run_control.hpp"
+#include "mdp/chunk_limit.hpp"
 #include "mdp/chunk_tree.hpp"
 
 namespace olc::reports {
@@ -305,7 +306,7 @@ Summary run_sweep(const Sweep& sweep, const Plan& plan, const std::function<void
     } catch (const std::bad_alloc&) {
       limit = "out of memory";
     } catch (const ChunkLimitError& e) {
-      limit = e.what();
+      limit = e.what() + chunk_limit_advice(e, "");  // olc_sweep has no chunk-limit option
     } catch (const std::exception& e) {
       cells["note"] = std::string("error: ") + e.what();
       cells.erase("bound");

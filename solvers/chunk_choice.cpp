@@ -80,7 +80,7 @@ ChunkChoiceSolution<S> solve_chunk_choice(const Mdp<S>& mdp, int h, const std::v
       if ((out.nodes & 1023) == 0) run_control().check();
       if (++out.nodes > max_nodes)
         throw ChunkLimitError(std::string(what) + ": the chunk search visited more than " + std::to_string(max_nodes) +
-                              " prefixes; raise the limit (--max-chunks) or lower h");
+                              " prefixes");
       const int k = static_cast<int>(node.prefix.size());
       if (k == h) {
         S v = node.reward;

@@ -31,8 +31,7 @@ TEST(LimitArithmetic, ChunkCountPastEveryLimitSaysLowerH) {
   } catch (const ChunkLimitError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("more than 1.8e19"), std::string::npos) << what;
-    EXPECT_NE(what.find("lower h"), std::string::npos) << what;
-    EXPECT_EQ(what.find("--max-chunks more"), std::string::npos) << what;
+    EXPECT_EQ(chunk_limit_advice(e, "--max-chunks"), "; lower h (no --max-chunks reaches it)");
   }
   // 2^40 pairs: within the flag's range, so the message names the value to pass.
   auto smaller = read_instance_string(two_action_loop(40));
@@ -40,6 +39,7 @@ TEST(LimitArithmetic, ChunkCountPastEveryLimitSaysLowerH) {
     check_chunk_limit(smaller.mdp, smaller.data, 40, 1000);
     FAIL() << "expected ChunkLimitError";
   } catch (const ChunkLimitError& e) {
-    EXPECT_NE(std::string(e.what()).find("--max-chunks 1099511627776"), std::string::npos) << e.what();
+    EXPECT_EQ(chunk_limit_advice(e, "--max-chunks"), "; raise it with --max-chunks 1099511627776");
+    EXPECT_EQ(chunk_limit_advice(e, ""), "; lower h");  // a tool with no chunk-limit option
   }
 }

@@ -104,6 +104,7 @@ TEST(ChunkLimit, StopsWithTheCountItWouldNeed) {
     FAIL() << "expected ChunkLimitError";
   } catch (const ChunkLimitError& e) {
     EXPECT_NE(std::string(e.what()).find("supports 4 (s_t, chunk) pairs"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("--max-chunks 4"), std::string::npos) << e.what();
+    EXPECT_EQ(e.needed, std::optional<std::uint64_t>(4));
+    EXPECT_EQ(chunk_limit_advice(e, "--max-chunks"), "; raise it with --max-chunks 4");
   }
 }
