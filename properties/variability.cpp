@@ -2,50 +2,55 @@
 // instantiations at the end; the header declares them extern).
 #include "properties/variability.hpp"
 
+#include <algorithm>
+
 namespace olc::detail {
 
 template <class S>
-void offer(Frontier<S>& into, int state, const SegmentPath<S>& hi, const SegmentPath<S>& lo) {
-  auto it = into.find(state);
-  if (it == into.end()) {
-    into.emplace(state, Extremes<S>{hi, lo});
-    return;
-  }
-  if (hi.value > it->second.max.value) it->second.max = hi;
-  if (lo.value < it->second.min.value) it->second.min = lo;
+Frontier<S> start_frontier(PathSteps& steps, int start) {
+  const int first = add_step(steps, -1, -1, start);
+  return {{start, Ends<S>{{S(0), first}, {S(0), first}}}};
 }
 
 template <class S>
-SegmentPath<S> extended(const SegmentPath<S>& p, int action, int next, const S& reward) {
-  SegmentPath<S> q = p;
-  q.actions.push_back(action);
-  q.states.push_back(next);
-  q.value += reward;
-  return q;
-}
-
-template <class S>
-Frontier<S> start_frontier(int start) {
-  SegmentPath<S> p{{start}, {}, S(0)};
-  return {{start, Extremes<S>{p, p}}};
-}
-
-template <class S>
-std::optional<Extremes<S>> close_frontier(const Frontier<S>& frontier, const S& gh, const std::vector<S>& V) {
-  std::optional<Extremes<S>> out;
-  for (const auto& [x, ext] : frontier) {
+std::optional<Ends<S>> close_frontier(const Frontier<S>& frontier, const S& gh, const std::vector<S>& V) {
+  std::optional<Ends<S>> out;
+  for (const auto& [x, ends] : frontier) {
     const S tail = gh * V[static_cast<std::size_t>(x)];
-    SegmentPath<S> hi = ext.max, lo = ext.min;
-    hi.value += tail;
-    lo.value += tail;
-    if (!out) {
-      out = Extremes<S>{hi, lo};
-      continue;
-    }
-    if (hi.value > out->max.value) out->max = hi;
-    if (lo.value < out->min.value) out->min = lo;
+    merge_ends(out, std::optional<Ends<S>>(
+                        Ends<S>{{ends.max.value + tail, ends.max.step}, {ends.min.value + tail, ends.min.step}}));
   }
   return out;
+}
+
+template <class S>
+void merge_ends(std::optional<Ends<S>>& into, const std::optional<Ends<S>>& e) {
+  if (!e) return;
+  if (!into) {
+    into = e;
+    return;
+  }
+  if (e->max.value > into->max.value) into->max = e->max;
+  if (e->min.value < into->min.value) into->min = e->min;
+}
+
+template <class S>
+SegmentPath<S> spelled_out(const PathSteps& steps, const PathEnd<S>& end) {
+  SegmentPath<S> p;
+  for (int i = end.step; i >= 0; i = steps[static_cast<std::size_t>(i)].parent) {
+    const auto& step = steps[static_cast<std::size_t>(i)];
+    p.states.push_back(step.state);
+    if (step.parent >= 0) p.actions.push_back(step.action);
+  }
+  std::reverse(p.states.begin(), p.states.end());
+  std::reverse(p.actions.begin(), p.actions.end());
+  p.value = end.value;
+  return p;
+}
+
+template <class S>
+Extremes<S> spelled_out(const PathSteps& steps, const Ends<S>& ends) {
+  return {spelled_out(steps, ends.max), spelled_out(steps, ends.min)};
 }
 
 template <class S>
@@ -68,12 +73,12 @@ std::vector<int> supported_actions(const ActionDistribution<S>& row) {
 }
 
 template <class S>
-Frontier<S> rollout_frontier(const Mdp<S>& mdp, int start, const std::vector<int>& actions, int h) {
-  auto frontier = start_frontier<S>(start);
+Frontier<S> rollout_frontier(const Mdp<S>& mdp, PathSteps& steps, int start, const std::vector<int>& actions, int h) {
+  auto frontier = start_frontier<S>(steps, start);
   S discount(1);
   for (int k = 0; k < h; ++k) {
     const int a = actions[static_cast<std::size_t>(k)];
-    frontier = step_frontier(mdp, frontier, discount,
+    frontier = step_frontier(mdp, steps, frontier, discount,
                              [&](int x) { return mdp.available(x, a) ? std::vector<int>{a} : std::vector<int>{}; });
     discount *= mdp.gamma;
   }
@@ -81,44 +86,55 @@ Frontier<S> rollout_frontier(const Mdp<S>& mdp, int start, const std::vector<int
 }
 
 template <class S>
-SegmentPath<S> segment_path(const Mdp<S>& mdp, const Segment<S>& seg, int h, const S& gh, const std::vector<S>& V) {
-  SegmentPath<S> p;
+PathEnd<S> segment_end(const Mdp<S>& mdp, PathSteps& steps, const Segment<S>& seg, int h, const S& gh,
+                       const std::vector<S>& V) {
+  PathEnd<S> end{S(0), add_step(steps, -1, -1, seg.states[0])};
   S discount(1);
   for (int k = 0; k < h; ++k) {
-    p.states.push_back(seg.states[static_cast<std::size_t>(k)]);
-    p.actions.push_back(seg.actions[static_cast<std::size_t>(k)]);
-    p.value += discount * mdp.reward(seg.states[static_cast<std::size_t>(k)], seg.actions[static_cast<std::size_t>(k)]);
+    const int x = seg.states[static_cast<std::size_t>(k)], a = seg.actions[static_cast<std::size_t>(k)];
+    end.value += discount * mdp.reward(x, a);
+    end.step = add_step(steps, end.step, a, seg.states[static_cast<std::size_t>(k) + 1]);
     discount *= mdp.gamma;
   }
-  p.states.push_back(seg.states[static_cast<std::size_t>(h)]);
-  p.value += gh * V[static_cast<std::size_t>(seg.states[static_cast<std::size_t>(h)])];
-  return p;
+  end.value += gh * V[static_cast<std::size_t>(seg.states[static_cast<std::size_t>(h)])];
+  return end;
+}
+
+template <class S>
+SegmentPath<S> segment_path(const Mdp<S>& mdp, const Segment<S>& seg, int h, const S& gh, const std::vector<S>& V) {
+  PathSteps steps;
+  const auto end = segment_end(mdp, steps, seg, h, gh, V);
+  return spelled_out(steps, end);
 }
 
 template <class S>
 std::map<int, Extremes<S>> local_extremes(const Mdp<S>& mdp, const Component<S>& c, int start, int h,
                                           const std::vector<S>& V) {
+  require_members_cover(mdp, c, start, h);
   std::map<int, Extremes<S>> out;
   const S gh = power(mdp.gamma, h);
   if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
     const auto first = supported_actions(policy_at(mdp, c, *b, 0, start, start));
     for (int a0 : first) {
-      auto frontier = start_frontier<S>(start);
+      PathSteps steps;
+      auto frontier = start_frontier<S>(steps, start);
       S discount(1);
       for (int k = 0; k < h; ++k) {
-        frontier = step_frontier(mdp, frontier, discount, [&](int x) {
+        frontier = step_frontier(mdp, steps, frontier, discount, [&](int x) {
           if (k == 0) return std::vector<int>{a0};
           return supported_actions(policy_at(mdp, c, *b, k, x, start));
         });
         discount *= mdp.gamma;
       }
-      if (auto e = close_frontier(frontier, gh, V)) out.emplace(a0, *e);
+      if (auto e = close_frontier(frontier, gh, V)) out.emplace(a0, spelled_out(steps, *e));
     }
   } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
     std::map<int, std::optional<Extremes<S>>> by_first;
     for (const auto& chunk : o->chunks_at[static_cast<std::size_t>(start)]) {
       if (chunk.probability == S(0)) continue;
-      merge_extremes(by_first[chunk.actions[0]], close_frontier(rollout_frontier(mdp, start, chunk.actions, h), gh, V));
+      PathSteps steps;
+      if (auto e = close_frontier(rollout_frontier(mdp, steps, start, chunk.actions, h), gh, V))
+        merge_extremes(by_first[chunk.actions[0]], std::optional<Extremes<S>>(spelled_out(steps, *e)));
     }
     for (const auto& [a, e] : by_first)
       if (e) out.emplace(a, *e);
@@ -179,7 +195,7 @@ GlobalVariability<S> global_variability(const Mdp<S>& mdp, const DataDistributio
   check_chunk_limit(mdp, data, h, max_chunks);
   GlobalVariability<S> out;
   for (int s : support_states(data)) {
-    detail::GlobalWalker<S> walker{mdp, data, V, s, h, power(mdp.gamma, h), out};
+    detail::GlobalWalker<S> walker{mdp, data, V, s, h, power(mdp.gamma, h), out, {}};
     std::vector<int> chunk;
     walker.walk(walker.root(), chunk, S(1));
   }

@@ -60,45 +60,99 @@ struct GlobalVariability {
 
 namespace detail {
 
-// The best and worst partial return of the paths reaching one state, with the paths.
+// The best and worst segment, spelled out (a witness).
 template <class S>
 struct Extremes {
   SegmentPath<S> max, min;
 };
 
+// The paths of the dynamic programme as a tree of steps with parent
+// pointers: extending a path by a step is O(1) (a copy of the path per step
+// made the paths quadratic in h); a path is spelled out only for a witness.
+struct PathStep {
+  int parent;  // -1: the path's first state s_t
+  int action;  // the action played at the parent's state (-1 at s_t)
+  int state;
+};
+using PathSteps = std::vector<PathStep>;
+
+// A path by its partial return and its last step.
 template <class S>
-using Frontier = std::map<int, Extremes<S>>;
+struct PathEnd {
+  S value;
+  int step;
+};
+
+// The best and worst partial return of the paths reaching one state.
+template <class S>
+struct Ends {
+  PathEnd<S> max, min;
+};
 
 template <class S>
-void offer(Frontier<S>& into, int state, const SegmentPath<S>& hi, const SegmentPath<S>& lo);
+using Frontier = std::map<int, Ends<S>>;
 
-template <class S>
-SegmentPath<S> extended(const SegmentPath<S>& p, int action, int next, const S& reward);
+inline int add_step(PathSteps& steps, int parent, int action, int state) {
+  steps.push_back({parent, action, state});
+  return static_cast<int>(steps.size()) - 1;
+}
 
 // One step of the dynamic programme: from every frontier state, the actions
 // `allowed(state)` says are supported (each with the paths it extends), then
-// every T-possible next state.
+// every T-possible next state. Steps are added for the extremes kept only.
 template <class S, class Allowed>
-Frontier<S> step_frontier(const Mdp<S>& mdp, const Frontier<S>& frontier, const S& discount, Allowed&& allowed) {
-  Frontier<S> next;
-  for (const auto& [x, ext] : frontier)
+Frontier<S> step_frontier(const Mdp<S>& mdp, PathSteps& steps, const Frontier<S>& frontier, const S& discount,
+                          Allowed&& allowed) {
+  struct Best {
+    S hi, lo;
+    int hi_parent, hi_action, lo_parent, lo_action;
+  };
+  std::map<int, Best> best;  // per next state; the first offered wins ties
+  for (const auto& [x, ends] : frontier)
     for (int a : allowed(x)) {
       const S r = discount * mdp.reward(x, a);
       for (const auto& t : mdp.next(x, a)) {
         if (t.probability == S(0)) continue;
-        offer(next, t.next, extended(ext.max, a, t.next, r), extended(ext.min, a, t.next, r));
+        S hi = ends.max.value + r, lo = ends.min.value + r;
+        auto it = best.find(t.next);
+        if (it == best.end()) {
+          best.emplace(t.next, Best{std::move(hi), std::move(lo), ends.max.step, a, ends.min.step, a});
+          continue;
+        }
+        if (hi > it->second.hi)
+          it->second.hi = std::move(hi), it->second.hi_parent = ends.max.step, it->second.hi_action = a;
+        if (lo < it->second.lo)
+          it->second.lo = std::move(lo), it->second.lo_parent = ends.min.step, it->second.lo_action = a;
       }
     }
+  Frontier<S> next;
+  for (auto& [y, b] : best) {
+    const int hi_step = add_step(steps, b.hi_parent, b.hi_action, y);
+    const int lo_step = b.lo_parent == b.hi_parent && b.lo_action == b.hi_action
+                            ? hi_step
+                            : add_step(steps, b.lo_parent, b.lo_action, y);
+    next.emplace(y, Ends<S>{{std::move(b.hi), hi_step}, {std::move(b.lo), lo_step}});
+  }
   return next;
 }
 
 template <class S>
-Frontier<S> start_frontier(int start);
+Frontier<S> start_frontier(PathSteps& steps, int start);
 
-// Adds gamma^h V*(s_{t+h}) and returns the overall (max path, min path), or
+// Adds gamma^h V*(s_{t+h}) and returns the overall (max, min) ends, or
 // nullopt on an empty frontier.
 template <class S>
-std::optional<Extremes<S>> close_frontier(const Frontier<S>& frontier, const S& gh, const std::vector<S>& V);
+std::optional<Ends<S>> close_frontier(const Frontier<S>& frontier, const S& gh, const std::vector<S>& V);
+
+template <class S>
+void merge_ends(std::optional<Ends<S>>& into, const std::optional<Ends<S>>& e);
+
+// The path ending at `end`, states and actions from s_t on.
+template <class S>
+SegmentPath<S> spelled_out(const PathSteps& steps, const PathEnd<S>& end);
+
+template <class S>
+Extremes<S> spelled_out(const PathSteps& steps, const Ends<S>& ends);
 
 template <class S>
 void merge_extremes(std::optional<Extremes<S>>& into, const std::optional<Extremes<S>>& e);
@@ -108,7 +162,12 @@ std::vector<int> supported_actions(const ActionDistribution<S>& row);
 
 // A chunk (or its first h actions) rolled out through every T-possible path.
 template <class S>
-Frontier<S> rollout_frontier(const Mdp<S>& mdp, int start, const std::vector<int>& actions, int h);
+Frontier<S> rollout_frontier(const Mdp<S>& mdp, PathSteps& steps, int start, const std::vector<int>& actions, int h);
+
+// An explicit segment's first h steps added to `steps`, with R_{t:t+h} + gamma^h V*(s_{t+h}).
+template <class S>
+PathEnd<S> segment_end(const Mdp<S>& mdp, PathSteps& steps, const Segment<S>& seg, int h, const S& gh,
+                       const std::vector<S>& V);
 
 template <class S>
 SegmentPath<S> segment_path(const Mdp<S>& mdp, const Segment<S>& seg, int h, const S& gh, const std::vector<S>& V);
@@ -135,6 +194,7 @@ struct GlobalWalker {
   int start, h;
   S gh;
   GlobalVariability<S>& result;
+  PathSteps steps;  // the paths of every frontier on the walk's stack
 
   std::vector<int> next_actions(const std::vector<VariabilityFrontier<S>>& frontier, int k) const {
     std::vector<char> seen(static_cast<std::size_t>(mdp.num_actions()), 0);
@@ -154,13 +214,13 @@ struct GlobalWalker {
   }
 
   std::vector<VariabilityFrontier<S>> extend(const std::vector<VariabilityFrontier<S>>& frontier, int k, int action,
-                                             const S& discount) const {
+                                             const S& discount) {
     std::vector<VariabilityFrontier<S>> out;
     for (const auto& f : frontier) {
       const auto& c = data.components[static_cast<std::size_t>(f.component)];
       VariabilityFrontier<S> g{f.component, {}, {}};
       if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
-        g.paths = step_frontier(mdp, f.paths, discount, [&](int x) {
+        g.paths = step_frontier(mdp, steps, f.paths, discount, [&](int x) {
           for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
             if (a == action && q != S(0)) return std::vector<int>{a};
           return std::vector<int>{};
@@ -171,7 +231,7 @@ struct GlobalWalker {
           if (member_action(c, start, i, k) == action) g.members.push_back(i);
         if (g.members.empty()) continue;
         // Blind execution: every T-possible path (P_{D°}(. | s_t, chunk) is the rollout).
-        g.paths = step_frontier(mdp, f.paths, discount, [&](int x) {
+        g.paths = step_frontier(mdp, steps, f.paths, discount, [&](int x) {
           return mdp.available(x, action) ? std::vector<int>{action} : std::vector<int>{};
         });
       } else {
@@ -184,15 +244,16 @@ struct GlobalWalker {
     return out;
   }
 
-  std::vector<VariabilityFrontier<S>> root() const {
+  std::vector<VariabilityFrontier<S>> root() {
     std::vector<VariabilityFrontier<S>> frontier;
     for (const auto& [i, lambda] : mixture_given_start(data, start)) {
       const auto& c = data.components[static_cast<std::size_t>(i)];
+      require_members_cover(mdp, c, start, h);
       VariabilityFrontier<S> f{i, {}, {}};
       if (std::holds_alternative<MarkovBehaviour<S>>(c.behaviour)) {
-        f.paths = start_frontier<S>(start);
+        f.paths = start_frontier<S>(steps, start);
       } else if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
-        f.paths = start_frontier<S>(start);
+        f.paths = start_frontier<S>(steps, start);
         const auto& chunks = o->chunks_at[static_cast<std::size_t>(start)];
         for (std::size_t j = 0; j < chunks.size(); ++j)
           if (chunks[j].probability != S(0)) f.members.push_back(static_cast<int>(j));
@@ -207,16 +268,16 @@ struct GlobalWalker {
   }
 
   void leaf(const std::vector<VariabilityFrontier<S>>& frontier, const std::vector<int>& chunk) {
-    std::optional<Extremes<S>> all;
+    std::optional<Ends<S>> all;
     for (const auto& f : frontier) {
       const auto& c = data.components[static_cast<std::size_t>(f.component)];
       if (const auto* e = std::get_if<EmpiricalBehaviour<S>>(&c.behaviour)) {
         for (int i : f.members) {
-          auto p = segment_path(mdp, e->segments[static_cast<std::size_t>(i)], h, gh, V);
-          merge_extremes(all, std::optional<Extremes<S>>(Extremes<S>{p, p}));
+          const auto end = segment_end(mdp, steps, e->segments[static_cast<std::size_t>(i)], h, gh, V);
+          merge_ends(all, std::optional<Ends<S>>(Ends<S>{end, end}));
         }
       } else {
-        merge_extremes(all, close_frontier(f.paths, gh, V));
+        merge_ends(all, close_frontier(f.paths, gh, V));
       }
     }
     ++result.chunks;
@@ -224,7 +285,7 @@ struct GlobalWalker {
     const S spread = all->max.value - all->min.value;
     if (result.witness.start < 0 || spread > result.theta) {
       result.theta = spread;
-      result.witness = {-1, start, chunk, spread, all->max, all->min};
+      result.witness = {-1, start, chunk, spread, spelled_out(steps, all->max), spelled_out(steps, all->min)};
     }
   }
 
@@ -236,41 +297,52 @@ struct GlobalWalker {
       S discount;
       std::vector<int> actions;
       std::size_t next = 0;
+      std::size_t steps_before = 0;  // `steps` holds the level's paths past this
     };
     std::vector<Level> levels;
     const auto depth = [&] { return static_cast<int>(chunk.size()); };
-    levels.push_back({frontier, discount, depth() < h ? next_actions(frontier, depth()) : std::vector<int>{}, 0});
+    levels.push_back(
+        {frontier, discount, depth() < h ? next_actions(frontier, depth()) : std::vector<int>{}, 0, steps.size()});
     while (!levels.empty()) {
       auto& top = levels.back();
       const int k = depth();
       if (k == h) leaf(top.frontier, chunk);
       if (k == h || top.next == top.actions.size()) {
+        steps.resize(top.steps_before);
         levels.pop_back();
         if (!levels.empty()) chunk.pop_back();
         continue;
       }
       const int a = top.actions[top.next++];
+      const std::size_t steps_before = steps.size();
       auto child = extend(top.frontier, k, a, top.discount);
-      if (child.empty()) continue;
+      if (child.empty()) {
+        steps.resize(steps_before);
+        continue;
+      }
       const S next_discount = top.discount * mdp.gamma;
       auto actions = k + 1 < h ? next_actions(child, k + 1) : std::vector<int>{};
       chunk.push_back(a);
-      levels.push_back({std::move(child), next_discount, std::move(actions), 0});  // `top` is invalid from here
+      levels.push_back(
+          {std::move(child), next_discount, std::move(actions), 0, steps_before});  // `top` is invalid from here
     }
   }
 };
 
 // Compiled once per scalar in properties/variability.cpp.
 #define OLC_VARIABILITY_DETAIL_INSTANTIATIONS(PREFIX, S)                                                            \
-  PREFIX template void offer<S>(Frontier<S> & into, int state, const SegmentPath<S>& hi, const SegmentPath<S>& lo); \
-  PREFIX template SegmentPath<S> extended<S>(const SegmentPath<S>& p, int action, int next, const S& reward);       \
-  PREFIX template Frontier<S> start_frontier<S>(int start);                                                         \
-  PREFIX template std::optional<Extremes<S>> close_frontier<S>(const Frontier<S>& frontier, const S& gh,            \
-                                                               const std::vector<S>& V);                            \
+  PREFIX template Frontier<S> start_frontier<S>(PathSteps & steps, int start);                                      \
+  PREFIX template std::optional<Ends<S>> close_frontier<S>(const Frontier<S>& frontier, const S& gh,                \
+                                                           const std::vector<S>& V);                                \
+  PREFIX template void merge_ends<S>(std::optional<Ends<S>> & into, const std::optional<Ends<S>>& e);               \
+  PREFIX template SegmentPath<S> spelled_out<S>(const PathSteps& steps, const PathEnd<S>& end);                     \
+  PREFIX template Extremes<S> spelled_out<S>(const PathSteps& steps, const Ends<S>& ends);                          \
+  PREFIX template PathEnd<S> segment_end<S>(const Mdp<S>& mdp, PathSteps& steps, const Segment<S>& seg, int h,      \
+                                            const S& gh, const std::vector<S>& V);                                  \
   PREFIX template void merge_extremes<S>(std::optional<Extremes<S>> & into, const std::optional<Extremes<S>>& e);   \
   PREFIX template std::vector<int> supported_actions<S>(const ActionDistribution<S>& row);                          \
-  PREFIX template Frontier<S> rollout_frontier<S>(const Mdp<S>& mdp, int start, const std::vector<int>& actions,    \
-                                                  int h);                                                           \
+  PREFIX template Frontier<S> rollout_frontier<S>(const Mdp<S>& mdp, PathSteps& steps, int start,                   \
+                                                  const std::vector<int>& actions, int h);                          \
   PREFIX template SegmentPath<S> segment_path<S>(const Mdp<S>& mdp, const Segment<S>& seg, int h, const S& gh,      \
                                                  const std::vector<S>& V);                                          \
   PREFIX template std::map<int, Extremes<S>> local_extremes<S>(const Mdp<S>& mdp, const Component<S>& c, int start, \
