@@ -2,6 +2,7 @@
 // instantiations at the end; the header declares them extern).
 #include "properties/data_star.hpp"
 
+#include <algorithm>
 #include <set>
 
 namespace olc {
@@ -78,16 +79,30 @@ std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistri
                                              const DataDistribution<S>& star, int h) {
   auto starts = start_distribution(data);
   for (int s : support_states(star)) {
-    std::set<std::vector<int>> have;
+    std::set<std::vector<int>> have;  // ordered: the chunks with a given prefix are adjacent
     if (starts.count(s))
       for_each_supported_chunk(mdp, data, s, h, [&](const ChunkLeaf<S>& leaf) { have.insert(leaf.actions); });
     std::optional<std::string> gap;
     for_each_supported_chunk(mdp, star, s, h, [&](const ChunkLeaf<S>& leaf) {
-      if (gap || have.count(leaf.actions)) return;
+      if (gap) return;
+      // Actions played once D*'s chunk is surely in a terminal state (absorbing,
+      // reward 0: no value depends on them) are not compared (docs/values.md).
+      std::size_t matter = static_cast<std::size_t>(h);
+      for (std::size_t k = 0; k < matter; ++k)
+        if (std::all_of(leaf.joint[k].begin(), leaf.joint[k].end(),
+                        [&](const auto& xp) { return xp.second == S(0) || mdp.is_terminal(xp.first); }))
+          matter = k;
+      const std::vector<int> prefix(leaf.actions.begin(), leaf.actions.begin() + static_cast<long>(matter));
+      auto it = have.lower_bound(prefix);
+      if (it != have.end() && std::equal(prefix.begin(), prefix.end(), it->begin())) return;
       std::string chunk;
-      for (int a : leaf.actions) chunk += (chunk.empty() ? "" : ", ") + mdp.action_names[static_cast<std::size_t>(a)];
-      gap = "D* plays chunk (" + chunk + ") from '" + mdp.state_names[static_cast<std::size_t>(s)] +
-            "', which D does not";
+      for (int a : leaf.actions)
+        chunk += (chunk.empty() ? "" : ", ") + shortened(mdp.action_names[static_cast<std::size_t>(a)]);
+      gap = "D* plays chunk (" + chunk + ") from " + quoted_name(mdp.state_names[static_cast<std::size_t>(s)]) +
+            ", which D does not" +
+            (matter < leaf.actions.size()
+                 ? " (its first " + std::to_string(matter) + " actions; it is in a terminal state after them)"
+                 : std::string());
     });
     if (gap) return gap;
   }
