@@ -73,7 +73,7 @@ TYPED_TEST(WalkLength, VariabilityWitnessesAtAHundredThousandSteps) {
   EXPECT_EQ(local.theta, S(0));
   expect_loop_path(local.witness.max_path, h);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  RecordProperty("seconds", std::to_string(seconds));
+  ::testing::Test::RecordProperty("seconds", std::to_string(seconds));
   EXPECT_LT(seconds, 60.0);
 }
 
