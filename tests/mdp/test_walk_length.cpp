@@ -53,8 +53,8 @@ void expect_loop_path(const SegmentPath<S>& p, int h) {
 }  // namespace
 
 // h = 100000: the paths copied per step held h^2 / 2 entries per path and
-// level (tens of GB); linear work takes about a second (more under
-// AddressSanitizer), so the bound of 60 s separates the two.
+// level (tens of GB); linear work takes seconds (11 s in exact mode under
+// AddressSanitizer on a loaded core), so the bound of 60 s separates the two.
 TYPED_TEST(WalkLength, VariabilityWitnessesAtAHundredThousandSteps) {
   using S = TypeParam;
   const int h = 100000;

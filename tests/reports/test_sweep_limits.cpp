@@ -67,7 +67,9 @@ TEST(SweepLimits, OutOfMemoryAndChunkLimitAreLimitsNotFailures) {
   EXPECT_EQ(r.summary.violations, 1);
   ASSERT_EQ(r.table.rows.size(), 5u);
   EXPECT_EQ(cell(r.table, 1, "note"), "limit: out of memory");
-  EXPECT_EQ(cell(r.table, 2, "note"), "limit: the data supports 9 (s_t, chunk) pairs, more than the limit of 4");
+  // The sweeps have no chunk-limit option: the advice is to lower h.
+  EXPECT_EQ(cell(r.table, 2, "note"),
+            "limit: the data supports 9 (s_t, chunk) pairs, more than the limit of 4; lower h");
   EXPECT_EQ(cell(r.table, 3, "note"), "error: broken");
   for (std::size_t row : {1u, 2u}) {
     EXPECT_EQ(cell(r.table, row, "seed"), std::to_string(row + 1));
