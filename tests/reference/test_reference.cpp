@@ -124,7 +124,8 @@ void compare_data(Comparison& c, const Mdp<Q>& mdp, const DataDistribution<Q>& d
     compare_marginals(c, data_marginals(mdp, data, s, L), ref.data_full.at(s), L, at + " P_D over L");
     const auto& open = ref.open_loop.at(s);
     c.attempt(
-        at + " P°_D", open.has_value(), [&] { return open_loop_marginals(mdp, data, s, h); },
+        // The start by value: clang 14 cannot capture a structured binding.
+        at + " P°_D", open.has_value(), [&, start = s] { return open_loop_marginals(mdp, data, start, h); },
         [&](const SegmentMarginals<Q>& m) { compare_marginals(c, m, *open, h, at + " P°_D"); });
   }
   c.attempt(
