@@ -2,10 +2,14 @@
 
 // Boost's mpfr_float str(), instantiated here for the assertions' messages,
 // gives a false -Wrestrict inside libstdc++ with GCC 12 at -O2 and above.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wrestrict"
+#endif
 #include <boost/multiprecision/mpfr.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include "mdp/scalar.hpp"
 
