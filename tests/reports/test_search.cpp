@@ -99,8 +99,10 @@ TEST_P(SearchFinds, ExactReevaluationIsWhatOlcCheckReports) {
   EXPECT_EQ(row->main().actual.lo, lo);
   EXPECT_EQ(row->main().actual.hi, hi);
   EXPECT_EQ(row->main().lower_bound, lower);
-  // The ratio the search reports is the one of those numbers.
-  const Rational actual = lower ? lo : hi;
+  // The ratio the search reports is the one of those numbers, at the end of
+  // the interval every choice attains (docs/search.md): the lower end for an
+  // upper bound, the upper end for a lower bound.
+  const Rational actual = lower ? hi : lo;
   ASSERT_FALSE(summary["ratio"].is_null()) << "the ratio is undefined: bound " << to_text(bound);
   const Rational ratio = rational(summary["ratio"]);
   EXPECT_EQ(ratio, lower ? bound / actual : actual / bound);
