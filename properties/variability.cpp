@@ -17,21 +17,10 @@ std::optional<Ends<S>> close_frontier(const Frontier<S>& frontier, const S& gh, 
   std::optional<Ends<S>> out;
   for (const auto& [x, ends] : frontier) {
     const S tail = gh * V[static_cast<std::size_t>(x)];
-    merge_ends(out, std::optional<Ends<S>>(
+    merge_max_min(out, std::optional<Ends<S>>(
                         Ends<S>{{ends.max.value + tail, ends.max.step}, {ends.min.value + tail, ends.min.step}}));
   }
   return out;
-}
-
-template <class S>
-void merge_ends(std::optional<Ends<S>>& into, const std::optional<Ends<S>>& e) {
-  if (!e) return;
-  if (!into) {
-    into = e;
-    return;
-  }
-  if (e->max.value > into->max.value) into->max = e->max;
-  if (e->min.value < into->min.value) into->min = e->min;
 }
 
 template <class S>
@@ -51,17 +40,6 @@ SegmentPath<S> spelled_out(const PathSteps& steps, const PathEnd<S>& end) {
 template <class S>
 Extremes<S> spelled_out(const PathSteps& steps, const Ends<S>& ends) {
   return {spelled_out(steps, ends.max), spelled_out(steps, ends.min)};
-}
-
-template <class S>
-void merge_extremes(std::optional<Extremes<S>>& into, const std::optional<Extremes<S>>& e) {
-  if (!e) return;
-  if (!into) {
-    into = e;
-    return;
-  }
-  if (e->max.value > into->max.value) into->max = e->max;
-  if (e->min.value < into->min.value) into->min = e->min;
 }
 
 template <class S>
@@ -134,7 +112,7 @@ std::map<int, Extremes<S>> local_extremes(const Mdp<S>& mdp, const Component<S>&
       if (chunk.probability == S(0)) continue;
       PathSteps steps;
       if (auto e = close_frontier(rollout_frontier(mdp, steps, start, chunk.actions, h), gh, V))
-        merge_extremes(by_first[chunk.actions[0]], std::optional<Extremes<S>>(spelled_out(steps, *e)));
+        merge_max_min(by_first[chunk.actions[0]], std::optional<Extremes<S>>(spelled_out(steps, *e)));
     }
     for (const auto& [a, e] : by_first)
       if (e) out.emplace(a, *e);
@@ -150,7 +128,7 @@ std::map<int, Extremes<S>> local_extremes(const Mdp<S>& mdp, const Component<S>&
         out.emplace(seg.actions[0], *one);
       else {
         std::optional<Extremes<S>> cur = it->second;
-        merge_extremes(cur, one);
+        merge_max_min(cur, one);
         it->second = *cur;
       }
     }

@@ -144,8 +144,18 @@ Frontier<S> start_frontier(PathSteps& steps, int start);
 template <class S>
 std::optional<Ends<S>> close_frontier(const Frontier<S>& frontier, const S& gh, const std::vector<S>& V);
 
-template <class S>
-void merge_ends(std::optional<Ends<S>>& into, const std::optional<Ends<S>>& e);
+// Keeps in `into` the larger max and the smaller min of the two (Ends or
+// Extremes: anything with max.value and min.value).
+template <class MaxMin>
+void merge_max_min(std::optional<MaxMin>& into, const std::optional<MaxMin>& e) {
+  if (!e) return;
+  if (!into) {
+    into = e;
+    return;
+  }
+  if (e->max.value > into->max.value) into->max = e->max;
+  if (e->min.value < into->min.value) into->min = e->min;
+}
 
 // The path ending at `end`, states and actions from s_t on.
 template <class S>
@@ -154,8 +164,6 @@ SegmentPath<S> spelled_out(const PathSteps& steps, const PathEnd<S>& end);
 template <class S>
 Extremes<S> spelled_out(const PathSteps& steps, const Ends<S>& ends);
 
-template <class S>
-void merge_extremes(std::optional<Extremes<S>>& into, const std::optional<Extremes<S>>& e);
 
 template <class S>
 std::vector<int> supported_actions(const ActionDistribution<S>& row);
@@ -274,10 +282,10 @@ struct GlobalWalker {
       if (const auto* e = std::get_if<EmpiricalBehaviour<S>>(&c.behaviour)) {
         for (int i : f.members) {
           const auto end = segment_end(mdp, steps, e->segments[static_cast<std::size_t>(i)], h, gh, V);
-          merge_ends(all, std::optional<Ends<S>>(Ends<S>{end, end}));
+          merge_max_min(all, std::optional<Ends<S>>(Ends<S>{end, end}));
         }
       } else {
-        merge_ends(all, close_frontier(f.paths, gh, V));
+        merge_max_min(all, close_frontier(f.paths, gh, V));
       }
     }
     ++result.chunks;
@@ -334,12 +342,10 @@ struct GlobalWalker {
   PREFIX template Frontier<S> start_frontier<S>(PathSteps & steps, int start);                                      \
   PREFIX template std::optional<Ends<S>> close_frontier<S>(const Frontier<S>& frontier, const S& gh,                \
                                                            const std::vector<S>& V);                                \
-  PREFIX template void merge_ends<S>(std::optional<Ends<S>> & into, const std::optional<Ends<S>>& e);               \
   PREFIX template SegmentPath<S> spelled_out<S>(const PathSteps& steps, const PathEnd<S>& end);                     \
   PREFIX template Extremes<S> spelled_out<S>(const PathSteps& steps, const Ends<S>& ends);                          \
   PREFIX template PathEnd<S> segment_end<S>(const Mdp<S>& mdp, PathSteps& steps, const Segment<S>& seg, int h,      \
                                             const S& gh, const std::vector<S>& V);                                  \
-  PREFIX template void merge_extremes<S>(std::optional<Extremes<S>> & into, const std::optional<Extremes<S>>& e);   \
   PREFIX template std::vector<int> supported_actions<S>(const ActionDistribution<S>& row);                          \
   PREFIX template Frontier<S> rollout_frontier<S>(const Mdp<S>& mdp, PathSteps& steps, int start,                   \
                                                   const std::vector<int>& actions, int h);                          \

@@ -1,16 +1,7 @@
 #include <gtest/gtest.h>
 
-// Boost's mpfr_float str(), instantiated here for the assertions' messages,
-// gives a false -Wrestrict inside libstdc++ with GCC 12 at -O2 and above.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wrestrict"
-#endif
-#include <boost/multiprecision/mpfr.hpp>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
-
+// mdp/scalar.hpp includes Boost's mpfr (and silences GCC 12's false
+// -Wrestrict in it, which mpfr_float's str() for the messages would print).
 #include "mdp/scalar.hpp"
 
 using olc::parse_rational;
