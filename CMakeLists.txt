@@ -90,8 +90,31 @@ target_link_libraries(olc_import PRIVATE olc_importers olc_kernel CLI11::CLI11)
 add_subdirectory(reports)
 
 # The static libraries are linked into the Python module, a shared library.
-set_target_properties(olc_mdp olc_solvers olc_properties olc_importers olc_check_report
+set_target_properties(olc_mdp olc_solvers olc_properties olc_importers olc_check_report olc_reports
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Precompiled headers: every translation unit includes Boost.Multiprecision
+# (mdp/scalar.hpp) and most nlohmann-json, about 5 s of parsing each on the
+# 2-core reference machine, more than half of a kernel object's compile time
+# (docs/performance.md). One header set is compiled once and shared by the
+# kernel libraries, which have the same flags; OFF for compilers or tools
+# that reject it.
+option(OLC_PRECOMPILED_HEADERS "Compile the third-party headers once per flag set" ON)
+set(OLC_PRECOMPILED_HEADER_LIST [["mdp/scalar.hpp"]] <nlohmann/json.hpp> <map> <optional> <string> <vector>)
+if(OLC_PRECOMPILED_HEADERS)
+  target_precompile_headers(olc_mdp PRIVATE ${OLC_PRECOMPILED_HEADER_LIST})
+  # GCC 12 drops mdp/scalar.hpp's diagnostic pragmas from a precompiled
+  # header, and mdp/scalar.cpp instantiates the Boost code they silence.
+  set_source_files_properties(mdp/scalar.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  foreach(target olc_solvers olc_properties olc_importers olc_check_report olc_reports)
+    target_precompile_headers(${target} REUSE_FROM olc_mdp)
+  endforeach()
+  target_precompile_headers(olc_check PRIVATE ${OLC_PRECOMPILED_HEADER_LIST})
+  foreach(target olc_import olc_sweep olc_search)
+    target_precompile_headers(${target} REUSE_FROM olc_check)
+  endforeach()
+endif()
+
 # The Python module olc (docs/python.md): on when pybind11 and Python's
 # development files are found.
 include(cmake/python.cmake)

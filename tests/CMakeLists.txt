@@ -13,6 +13,16 @@ function(olc_test name source)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE OLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              OLC_CHECK_BINARY="$<TARGET_FILE:olc_check>")
+  # The suites share one precompiled header set (the kernel's, plus
+  # GoogleTest): the first suite compiles it, the others reuse it.
+  if(OLC_PRECOMPILED_HEADERS)
+    if(NOT olc_first_suite)
+      set(olc_first_suite ${name} PARENT_SCOPE)
+      target_precompile_headers(${name} PRIVATE ${OLC_PRECOMPILED_HEADER_LIST} <gtest/gtest.h>)
+    else()
+      target_precompile_headers(${name} REUSE_FROM ${olc_first_suite})
+    endif()
+  endif()
   if(source MATCHES "^cli/")  # only the command-line suites run the binary
     add_dependencies(${name} olc_check)
   endif()
