@@ -11,13 +11,12 @@
 
 namespace olc {
 
-// fn(i) for i in [0, n). MPFR runs sequentially: its default precision is
-// per-thread state.
+// fn(i) for i in [0, n); sequential for a scalar that is not thread safe.
 template <class S, class F>
 auto parallel_map(std::size_t n, F fn) -> std::vector<decltype(fn(std::size_t{}))> {
   using R = decltype(fn(std::size_t{}));
   std::vector<R> out(n);
-  unsigned threads = std::is_same_v<S, Mpfr> ? 1u : worker_threads();
+  unsigned threads = ScalarTraits<S>::thread_safe ? worker_threads() : 1u;
   if (threads <= 1 || n < 2) {
     for (std::size_t i = 0; i < n; ++i) out[i] = fn(i);
     return out;

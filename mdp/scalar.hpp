@@ -51,22 +51,51 @@ inline Mpfr from_rational<Mpfr>(const Rational& q) {
   return Mpfr(boost::multiprecision::numerator(q)) / Mpfr(boost::multiprecision::denominator(q));
 }
 
+// What the kernel needs to know of a scalar, in one place: the solvers,
+// the parallel maps and the error bounds ask these, never the type itself.
+template <class S>
+struct ScalarTraits;
+
+template <>
+struct ScalarTraits<Rational> {
+  static constexpr ScalarKind kind = ScalarKind::exact;
+  static constexpr bool exact = true;              // comparisons decide; every error bound is 0
+  static constexpr bool thread_safe = true;        // the parallel maps may split work across threads
+  static constexpr bool iterative_solves = false;  // values by policy iteration with exact linear solves
+  static Rational unit_roundoff() { return Rational(0); }
+};
+
+template <>
+struct ScalarTraits<Mpfr> {
+  static constexpr ScalarKind kind = ScalarKind::mpfr;
+  static constexpr bool exact = false;
+  static constexpr bool thread_safe = false;  // MPFR's default precision is per-thread state
+  static constexpr bool iterative_solves = false;
+  // The unit roundoff u of docs/verdicts.md: every operation x op y returns
+  // (x op y)(1 + d) with |d| <= u; the error bounds are multiples of it.
+  static Mpfr unit_roundoff() {
+    return boost::multiprecision::pow(Mpfr(10), 1 - static_cast<int>(Mpfr::default_precision()));
+  }
+};
+
+template <>
+struct ScalarTraits<double> {
+  static constexpr ScalarKind kind = ScalarKind::floating;
+  static constexpr bool exact = false;
+  static constexpr bool thread_safe = true;
+  static constexpr bool iterative_solves = true;  // value iteration: a dense solve would not scale
+  static double unit_roundoff() { return std::ldexp(1.0, -53); }
+};
+
 template <class S>
 constexpr bool is_exact() {
-  return std::is_same_v<S, Rational>;
+  return ScalarTraits<S>::exact;
 }
 
-// The unit roundoff u of the scalar: every floating operation x op y returns
-// (x op y)(1 + d) with |d| <= u (0 for exact rationals). The error bounds of
-// docs/verdicts.md are multiples of it.
+// The unit roundoff of the scalar (0 for exact rationals).
 template <class S>
 S unit_roundoff() {
-  if constexpr (std::is_same_v<S, double>)
-    return std::ldexp(1.0, -53);
-  else if constexpr (std::is_same_v<S, Mpfr>)
-    return boost::multiprecision::pow(Mpfr(10), 1 - static_cast<int>(Mpfr::default_precision()));
-  else
-    return S(0);
+  return ScalarTraits<S>::unit_roundoff();
 }
 
 // Exact text: "p/q" for rationals, all significant digits for floats.
