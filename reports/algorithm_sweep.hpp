@@ -256,7 +256,15 @@ inline AlgorithmSweepResult run_algorithm_sweep(const std::string& file, const s
     axes.push_back(std::move(axis));
   }
   if (plot && output.empty()) throw AlgorithmSweepUsage("--plot needs -o FILE.csv (the plot goes beside it)");
-  const auto instance = read_instance_file(file);
+  const auto instance = [&] {
+    try {
+      return read_instance_file(file);
+    } catch (const IoError&) {
+      throw;  // names its file already
+    } catch (const InputError& e) {
+      throw InputError(file + ": " + e.path, e.what());
+    }
+  }();
   auto result = algorithm_sweep(instance, axes, max_rows);
   if (output.empty()) {
     std::cout << result.csv;

@@ -101,6 +101,9 @@ def check_parse_error(olc_check, olc_sweep, directory, failures):
         # The x is at line 2, column 10; the position is said once, in the reader's words.
         if line.count("line 2, column 10") != 1 or line.count("line ") != 1 or "json.exception" in line:
             failures.append(f"{what} on malformed JSON: {line!r}")
+        # Both tools name the file the error is in.
+        if str(path) not in line:
+            failures.append(f"{what} on malformed JSON: the message does not name {path}: {line!r}")
 
 
 def terminal_instance(action_at_hole):
