@@ -23,6 +23,22 @@ Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions&
 }
 
 template <class S>
+ReachedAnalysis<S> analyse_reached(const Instance<S>& instance, const std::optional<std::vector<int>>& kept,
+                                   const AnalysisOptions& options) {
+  ReachedAnalysis<S> out;
+  if (!kept || static_cast<int>(kept->size()) == instance.mdp.num_states()) {
+    out.analysis = analyse_instance(instance, options);
+    return out;
+  }
+  out.reached_instance = std::make_unique<const Instance<S>>(induced_instance(instance, *kept));
+  out.analysed_index.assign(static_cast<std::size_t>(instance.mdp.num_states()), -1);
+  for (std::size_t i = 0; i < kept->size(); ++i)
+    out.analysed_index[static_cast<std::size_t>((*kept)[i])] = static_cast<int>(i);
+  out.analysis = analyse_instance(*out.reached_instance, options);
+  return out;
+}
+
+template <class S>
 const ResultRow<S>* find_row(const Analysis<S>& a, const std::string& label) {
   for (const auto& row : a.theorems)
     if (row.label == label) return &row;
