@@ -1,0 +1,1 @@
+olc_test(test_reachable properties/test_reachable.cpp properties)
