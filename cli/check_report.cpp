@@ -144,19 +144,30 @@ std::string summary_line(const std::vector<ResultRow<S>>& rows) {
 }
 
 template <class S>
-Analysis<S> check_analysis(const Instance<S>& instance, const CheckSettings& settings,
-                           const Instance<Rational>* exact) {
+ReachedAnalysis<S> check_analysis(const Instance<S>& instance, const CheckSettings& settings,
+                                  const Instance<Rational>* exact) {
   AnalysisOptions analysis_options;
   analysis_options.chunks = settings.chunks;
   analysis_options.limits.max_chunks = settings.max_chunks;
-  auto a = analyse_instance(instance, analysis_options);
-  if (exact && settings.exact_recheck) recheck_exactly(a, *exact, analysis_options);
-  return a;
+  // The exact reading's closure: a probability rounded to 0 drops a
+  // transition, never adds one, so that closure is closed in both readings.
+  std::optional<std::vector<int>> kept;
+  if (!settings.all_states) kept = exact ? data_closure(*exact) : data_closure(instance);
+  auto reached = analyse_reached(instance, kept, analysis_options);
+  if (exact && settings.exact_recheck) {
+    if (reached.every_state())
+      recheck_exactly(reached.analysis, *exact, analysis_options);
+    else
+      recheck_exactly(reached.analysis, induced_instance(*exact, *kept), analysis_options);
+  }
+  return reached;
 }
 
 template <class S>
-json report_json(const Instance<S>& instance, const Analysis<S>& a, const CheckSettings& settings) {
-  const auto& mdp = instance.mdp;
+json report_json(const Instance<S>& instance, const ReachedAnalysis<S>& reached, const CheckSettings& settings) {
+  // Everything but per_state speaks of the analysed instance's states, by name.
+  const auto& a = reached.analysis;
+  const auto& mdp = a.instance->mdp;
   auto name = [&](int s) { return mdp.state_names[static_cast<std::size_t>(s)]; };
   auto chunk_json = [&](const std::vector<int>& c) {
     json out = json::array();
@@ -169,7 +180,7 @@ json report_json(const Instance<S>& instance, const Analysis<S>& a, const CheckS
     return l;
   };
   std::size_t transitions = 0;
-  for (const auto& row : mdp.transitions) transitions += row.size();
+  for (const auto& row : instance.mdp.transitions) transitions += row.size();
   const bool olc = a.has("olc"), chunks = settings.chunks;
   json out;
   out["format"] = "olc-report/2";
@@ -178,11 +189,12 @@ json report_json(const Instance<S>& instance, const Analysis<S>& a, const CheckS
   out["scalar"] = settings.scalar;
   out["digits"] = settings.scalar == "mpfr" ? json(settings.digits) : json(nullptr);
   out["chunks"] = chunks;
+  out["all_states"] = settings.all_states;
   out["gamma"] = point(mdp.gamma);
   out["h"] = instance.h;
   out["n"] = instance.n;
-  out["num_states"] = mdp.num_states();
-  out["num_actions"] = mdp.num_actions();
+  out["num_states"] = instance.mdp.num_states();
+  out["num_actions"] = instance.mdp.num_actions();
   out["num_transitions"] = transitions;
   out["support"] = list(a.support);
   out["reward_scale"] = {
@@ -224,8 +236,7 @@ json report_json(const Instance<S>& instance, const Analysis<S>& a, const CheckS
       optional_point(chunks && a.has("open_loop_mix") && a.open_loop_mix.decomposable &&
                          !a.open_loop_mix.star.components.empty() && !a.open_loop_mix.open_loop.components.empty(),
                      a.open_loop_mix.alpha);
-  json per_state = json::object();
-  for (int s = 0; s < mdp.num_states(); ++s) {
+  auto state_entry = [&](int s) {
     json entry;
     const auto olc_at = a.olc.per_state.find(s);
     const bool in_support = olc_at != a.olc.per_state.end();
@@ -262,7 +273,25 @@ json report_json(const Instance<S>& instance, const Analysis<S>& a, const CheckS
     const auto nstep = a.nstep.V.find(s);
     entry["Vhat_plus_n"] = nstep != a.nstep.V.end() ? point(nstep->second) : json(nullptr);
     entry["V_plus_n"] = interval(a.v_plus_n, s);
-    per_state[name(s)] = entry;
+    entry["reached"] = true;
+    return entry;
+  };
+  // A state the data never reaches keeps every key, each null.
+  json not_reached = nullptr;
+  json per_state = json::object();
+  for (int s = 0; s < instance.mdp.num_states(); ++s) {
+    const auto& state_name = instance.mdp.state_names[static_cast<std::size_t>(s)];
+    const int analysed = reached.analysed(s);
+    if (analysed >= 0) {
+      per_state[state_name] = state_entry(analysed);
+      continue;
+    }
+    if (not_reached.is_null()) {
+      not_reached = state_entry(0);
+      for (auto& item : not_reached.items()) item.value() = nullptr;
+      not_reached["reached"] = false;
+    }
+    per_state[state_name] = not_reached;
   }
   out["per_state"] = per_state;
   out["uncovered_states"] = {{"V_ac", list(a.v_ac.uncovered)},

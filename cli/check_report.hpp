@@ -25,26 +25,31 @@ struct CheckSettings {
   bool chunks = true;            // false: --no-chunks
   std::uint64_t max_chunks = Limits{}.max_chunks;
   bool exact_recheck = true;  // false: --no-exact-recheck
+  bool all_states = false;    // --all-states: analyse the states the data never reaches too
 };
 
-// The analysis of `instance`; in the floating modes the rows rounding leaves
-// undecided are re-decided on `exact` (the strict exact reading; null: none).
+// The analysis of `instance`: of the states the data reaches
+// (mdp/reachable.hpp), or of every state with settings.all_states. In the
+// floating modes the rows rounding leaves undecided are re-decided on `exact`
+// (the strict exact reading; null: none), restricted to the same states.
 template <class S>
-Analysis<S> check_analysis(const Instance<S>& instance, const CheckSettings& settings, const Instance<Rational>* exact);
+ReachedAnalysis<S> check_analysis(const Instance<S>& instance, const CheckSettings& settings,
+                                  const Instance<Rational>* exact);
 
 // The olc-report/2 object of `olc_check --json`.
 template <class S>
-nlohmann::ordered_json report_json(const Instance<S>& instance, const Analysis<S>& a, const CheckSettings& settings);
+nlohmann::ordered_json report_json(const Instance<S>& instance, const ReachedAnalysis<S>& reached,
+                                   const CheckSettings& settings);
 
 // "N results checked: H hold, ..." (the report's summary line).
 template <class S>
 std::string summary_line(const std::vector<ResultRow<S>>& rows);
 
-#define OLC_CHECK_REPORT_INSTANTIATIONS(PREFIX, S)                                                          \
-  PREFIX template Analysis<S> check_analysis<S>(const Instance<S>& instance, const CheckSettings& settings, \
-                                                const Instance<Rational>* exact);                           \
-  PREFIX template nlohmann::ordered_json report_json<S>(const Instance<S>& instance, const Analysis<S>& a,  \
-                                                        const CheckSettings& settings);                     \
+#define OLC_CHECK_REPORT_INSTANTIATIONS(PREFIX, S)                                                                 \
+  PREFIX template ReachedAnalysis<S> check_analysis<S>(const Instance<S>& instance, const CheckSettings& settings, \
+                                                       const Instance<Rational>* exact);                           \
+  PREFIX template nlohmann::ordered_json report_json<S>(                                                           \
+      const Instance<S>& instance, const ReachedAnalysis<S>& reached, const CheckSettings& settings);              \
   PREFIX template std::string summary_line<S>(const std::vector<ResultRow<S>>& rows);
 OLC_FOR_EACH_SCALAR(OLC_CHECK_REPORT_INSTANTIATIONS, extern)
 

@@ -39,6 +39,7 @@ struct Options {
   bool json_output = false;
   bool chunks = true;
   bool exact_recheck = true;
+  bool all_states = false;
   // The readable report: significant digits of a value, p/q always, every tie, some states.
   int exact_digits = 8;
   bool full = false;
@@ -54,7 +55,9 @@ struct Options {
 
 constexpr int exit_io = 1;
 
-CheckSettings check_settings(const Options& o) { return {o.scalar, o.digits, o.chunks, o.max_chunks, o.exact_recheck}; }
+CheckSettings check_settings(const Options& o) {
+  return {o.scalar, o.digits, o.chunks, o.max_chunks, o.exact_recheck, o.all_states};
+}
 
 // x rounded to `digits` significant decimal digits ("0.33333333", "1.25e-12");
 // *exact says whether the text is x itself.
@@ -164,9 +167,10 @@ void panel_text(std::ostringstream& text, const ResultRow<S>& row, Name name, co
 }
 
 // The state indices --states names (all states when it is empty; else the
-// data's start states on a large instance).
+// data's start states on a large instance), in the whole instance; without
+// --states, only states the analysis reached.
 template <class S>
-std::vector<int> shown_states(const Mdp<S>& mdp, const Options& options, const OlcResult<S>& olc) {
+std::vector<int> shown_states(const Mdp<S>& mdp, const Options& options, const ReachedAnalysis<S>* reached) {
   std::vector<int> shown;
   if (!options.states.empty()) {
     for (const auto& wanted : options.states) {
@@ -178,15 +182,20 @@ std::vector<int> shown_states(const Mdp<S>& mdp, const Options& options, const O
     }
     return shown;
   }
-  for (int s = 0; s < mdp.num_states(); ++s)
-    if (mdp.num_states() <= 40 || olc.per_state.count(s)) shown.push_back(s);
+  for (int s = 0; s < mdp.num_states(); ++s) {
+    const int analysed = reached->analysed(s);
+    if (analysed >= 0 && (mdp.num_states() <= 40 || reached->analysis.olc.per_state.count(analysed)))
+      shown.push_back(s);
+  }
   return shown;
 }
 
 template <class S>
-std::string report_text(const Instance<S>& instance, const Analysis<S>& a, const Options& options,
+std::string report_text(const Instance<S>& instance, const ReachedAnalysis<S>& reached, const Options& options,
                         const std::vector<int>& shown) {
-  const auto& mdp = instance.mdp;
+  // Everything speaks of the analysed instance's states but the MDP's size.
+  const auto& a = reached.analysis;
+  const auto& mdp = a.instance->mdp;
   const Show show{options.exact_digits, options.full};
   auto name = [&](int s) { return mdp.state_names[static_cast<std::size_t>(s)]; };
   auto chunk_text = [&](const std::vector<int>& c) {
@@ -211,7 +220,7 @@ std::string report_text(const Instance<S>& instance, const Analysis<S>& a, const
   // Ties beyond these are counted, not listed (--all-ties lists them).
   const std::size_t ties_listed = options.all_ties ? SIZE_MAX : 3;
   std::size_t transitions = 0;
-  for (const auto& row : mdp.transitions) transitions += row.size();
+  for (const auto& row : instance.mdp.transitions) transitions += row.size();
 
   std::ostringstream text;
   text << options.file << ": " << summary_line(a.theorems) << "\n";
@@ -222,8 +231,11 @@ std::string report_text(const Instance<S>& instance, const Analysis<S>& a, const
                                                     : ", with the exact p/q when short (~: rounded; --full)")
                          : std::string())
        << "\n";
-  text << "  MDP: " << mdp.num_states() << " states, " << mdp.num_actions() << " actions, " << transitions
+  text << "  MDP: " << instance.mdp.num_states() << " states, " << mdp.num_actions() << " actions, " << transitions
        << " transitions, gamma = " << show(mdp.gamma) << "\n";
+  if (const int unreached = reached.not_reached())
+    text << "  " << unreached << " state(s) not reachable from the data's states under any action: not analysed "
+         << "(--all-states analyses them)\n";
   text << "  chunk length h = " << instance.h << ", n-step length n = " << instance.n << "\n";
   text << "  data: " << instance.data.components.size() << " component(s); supp(P_D(s_t)) = {" << names(a.support)
        << "}\n";
@@ -276,11 +288,17 @@ std::string report_text(const Instance<S>& instance, const Analysis<S>& a, const
   }
   text << "\nValues per state";
   if (!options.states.empty())
-    text << " (--states: " << shown.size() << " of " << mdp.num_states() << ")";
+    text << " (--states: " << shown.size() << " of " << instance.mdp.num_states() << ")";
   else if (static_cast<int>(shown.size()) < mdp.num_states())
     text << " (the " << shown.size() << " start states of the data; --states NAMES or --json for the others)";
   text << "\n";
-  for (int s : shown) {
+  for (const int shown_state : shown) {
+    const int s = reached.analysed(shown_state);
+    if (s < 0) {
+      text << "  " << instance.mdp.state_names[static_cast<std::size_t>(shown_state)]
+           << ": not reachable from the data, not analysed (--all-states)\n";
+      continue;
+    }
     text << "  " << name(s) << ":\n    V* = " << show(a.optimal.V[static_cast<std::size_t>(s)]);
     if (auto it = a.vhat_ac.find(s); it != a.vhat_ac.end()) text << "   Vhat_ac = " << show(it->second);
     text << "   V_ac = " << show_interval(a.v_ac, s) << "\n";
@@ -335,14 +353,14 @@ int report(const Instance<S>& instance, const Options& options, const Instance<R
                                   options.max_chunks);
   // Everything is computed before anything is printed: a bad input found
   // late still prints nothing but the error.
-  if (!options.states.empty()) shown_states(instance.mdp, options, OlcResult<S>{});  // names checked first
-  auto a = check_analysis(instance, check_settings(options), exact);
+  if (!options.states.empty()) shown_states<S>(instance.mdp, options, nullptr);  // names checked first
+  const auto reached = check_analysis(instance, check_settings(options), exact);
   const std::string out = options.json_output
-                              ? report_json(instance, a, check_settings(options)).dump(2) + "\n"
-                              : report_text(instance, a, options, shown_states(instance.mdp, options, a.olc));
+                              ? report_json(instance, reached, check_settings(options)).dump(2) + "\n"
+                              : report_text(instance, reached, options, shown_states(instance.mdp, options, &reached));
   run_control().finish();
   std::cout << out;
-  return any_violated(a.theorems) ? exit_violated : 0;
+  return any_violated(reached.analysis.theorems) ? exit_violated : 0;
 }
 
 }  // namespace
@@ -432,6 +450,9 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", options.timeout,
                  "stop after SECONDS (exit 2, one line naming the stage that was running, nothing on standard output)")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--all-states", options.all_states,
+               "analyse every state, also those no state of the data reaches under any action (by default they are "
+               "not analysed: their values in --json are null, with \"reached\": false)");
   app.add_flag(
       "--no-exact-recheck", [&](std::int64_t) { options.exact_recheck = false; },
       "in the floating modes, leave rows undecided within rounding as they are instead of re-deciding them in exact "

@@ -96,7 +96,7 @@ std::string import_arrays(const std::string& model, const std::string& gamma, in
 
 // olc_check --json on the instance `text`: the olc-report/2 object as text.
 std::string analyse(const std::string& text, const std::string& name, std::string scalar, int digits, bool chunks,
-                    std::uint64_t max_chunks, bool exact_recheck, unsigned threads) {
+                    std::uint64_t max_chunks, bool exact_recheck, unsigned threads, bool all_states) {
   if (scalar == "rational") scalar = "exact";
   if (scalar != "exact" && scalar != "mpfr" && scalar != "double")
     throw py::value_error("scalar: \"" + scalar + "\" is not one of exact (or rational), mpfr, double");
@@ -104,7 +104,7 @@ std::string analyse(const std::string& text, const std::string& name, std::strin
   if (digits < 50 || digits > 100000) throw py::value_error("digits: must be in [50, 100000]");
   if (max_chunks < 1 || max_chunks > max_chunks_flag) throw py::value_error("max_chunks: must be in [1, 2^62]");
   if (threads > 1024) throw py::value_error("threads: must be in [0, 1024]");
-  const CheckSettings settings{scalar, digits, chunks, max_chunks, exact_recheck};
+  const CheckSettings settings{scalar, digits, chunks, max_chunks, exact_recheck, all_states};
   py::gil_scoped_release unlocked;
   set_worker_threads(threads);
   return translating_errors(name, false, [&] {
@@ -129,6 +129,6 @@ PYBIND11_MODULE(_olc, m) {
         "pymdptoolbox arrays {\"P\": ..., \"R\": ...} as JSON and their data, imported as olc_check --from "
         "mdptoolbox does; the olc-mdp/1 text.");
   m.def("analyse", &analyse, py::arg("text"), py::arg("name"), py::arg("scalar"), py::arg("digits"), py::arg("chunks"),
-        py::arg("max_chunks"), py::arg("exact_recheck"), py::arg("threads"),
+        py::arg("max_chunks"), py::arg("exact_recheck"), py::arg("threads"), py::arg("all_states"),
         "olc_check --json on an olc-mdp/1 text: the olc-report/2 object as JSON text.");
 }

@@ -65,9 +65,10 @@ class Instance:
         """The olc-mdp/1 object (numbers as the text gives them)."""
         return json.loads(self.text)
 
-    def analyse(self, scalar="exact", digits=50, chunks=True, max_chunks=None, exact_recheck=True, threads=0):
+    def analyse(self, scalar="exact", digits=50, chunks=True, max_chunks=None, exact_recheck=True, threads=0,
+                all_states=False):
         """olc_check --json with the same options: --scalar, --digits, --no-chunks,
-        --max-chunks, --no-exact-recheck, --threads."""
+        --max-chunks, --no-exact-recheck, --threads, --all-states."""
         text = _olc.analyse(
             self.text,
             self.name,
@@ -77,6 +78,7 @@ class Instance:
             _olc.max_chunks if max_chunks is None else int(max_chunks),
             bool(exact_recheck),
             int(threads),
+            bool(all_states),
         )
         return Report(json.loads(text))
 

@@ -164,6 +164,46 @@ TEST(OlcCheckText, StatesSelectsAndChecksNames) {
   EXPECT_NE(unknown.err.find("--states: unknown state 'Q'"), std::string::npos) << unknown.err;
 }
 
+// A state no state of the data reaches (Z, reward 1/2 forever): not
+// analysed by default, every key of its per_state entry null; --all-states
+// analyses it, V*(Z) = (1/2) / (1 - 9/10) = 5, and changes nothing at A.
+TEST(OlcCheckJson, UnreachedStatesAreNullUnlessAllStates) {
+  const std::string instance = R"({"format": "olc-mdp/1", "gamma": "9/10", "h": 2,
+      "states": ["A", "B", "C", "Z"], "actions": ["u", "v"],
+      "transitions": {"A": {"u": {"B": "1/2", "C": "1/2"}, "v": {"B": "1/2", "C": "1/2"}},
+                      "B": {"u": {"A": 1}, "v": {"A": 1}}, "C": {"u": {"A": 1}, "v": {"A": 1}},
+                      "Z": {"u": {"Z": 1}}},
+      "rewards": {"B": {"u": 1}, "C": {"u": "0.25"}, "Z": {"u": "1/2"}},
+      "data": {"segments": [{"states": ["A", "B", "A"], "actions": ["u", "u"], "weight": 1},
+                            {"states": ["A", "C", "A"], "actions": ["v", "v"], "weight": 1}]}})";
+  auto reached = run_on_text(instance, "--json");
+  ASSERT_EQ(reached.exit_code, 0) << reached.err;
+  auto report = nlohmann::json::parse(reached.out);
+  EXPECT_EQ(report["all_states"], false);
+  EXPECT_EQ(report["num_states"], 4);
+  const auto& z = report["per_state"]["Z"];
+  EXPECT_EQ(z["reached"], false);
+  EXPECT_EQ(report["per_state"]["A"]["reached"], true);
+  ASSERT_EQ(z.size(), report["per_state"]["A"].size());
+  for (const auto& [key, value] : report["per_state"]["A"].items()) {
+    ASSERT_TRUE(z.contains(key)) << key;
+    if (key != "reached") EXPECT_TRUE(z[key].is_null()) << key;
+  }
+  auto every = run_on_text(instance, "--json --all-states");
+  ASSERT_EQ(every.exit_code, 0) << every.err;
+  auto all = nlohmann::json::parse(every.out);
+  EXPECT_EQ(all["all_states"], true);
+  EXPECT_EQ(all["per_state"]["Z"]["reached"], true);
+  EXPECT_EQ(value_of(all["per_state"]["Z"]["V_star"]), "5");
+  for (const char* state : {"A", "B", "C"}) EXPECT_EQ(all["per_state"][state], report["per_state"][state]) << state;
+  EXPECT_EQ(all["theorems"], report["theorems"]);
+  auto text = run_on_text(instance);
+  EXPECT_NE(text.out.find("1 state(s) not reachable from the data"), std::string::npos) << text.out;
+  auto named = run_on_text(instance, "--states Z,A");
+  EXPECT_NE(named.out.find("Z: not reachable from the data, not analysed"), std::string::npos) << named.out;
+  EXPECT_NE(named.out.find("  A:\n"), std::string::npos) << named.out;
+}
+
 TEST(OlcCheckHelp, DocumentsEveryOption) {
   auto run = run_olc_check("--help");
   EXPECT_EQ(run.exit_code, 0);
@@ -176,6 +216,7 @@ TEST(OlcCheckHelp, DocumentsEveryOption) {
                              "--exact-digits",
                              "--full",
                              "--all-ties",
+                             "--all-states",
                              "--states",
                              "--progress",
                              "--quiet",
