@@ -2,6 +2,7 @@
 the report (every per-state value, every panel row's bound, actual and
 verdict) equals the one `olc_check --json` prints, exactly in exact mode."""
 
+import json
 from fractions import Fraction
 
 import numpy as np
@@ -89,3 +90,24 @@ def test_dict_and_file_give_the_same_report():
     from_dict = olc.from_dict(from_file.to_dict())
     assert (from_dict.states, from_dict.gamma, from_dict.h) == (from_file.states, from_file.gamma, from_file.h)
     assert from_dict.analyse().json == from_file.analyse().json
+
+
+def test_all_states_as_olc_check(olc_check, tmp_path):
+    """A state the data never reaches (Z, reward 1/2 forever): null with
+    "reached": false by default, V*(Z) = (1/2) / (1 - 9/10) = 5 with
+    all_states=True, each as olc_check prints it (with --all-states)."""
+    path = next(p for p in EXAMPLES if p.endswith("/segments.json"))
+    instance = olc.load(path).to_dict()
+    instance["states"].append("Z")
+    instance["transitions"]["Z"] = {"u": {"Z": 1}}
+    instance["rewards"]["Z"] = {"u": "1/2"}
+    padded = tmp_path / "padded.json"
+    padded.write_text(json.dumps(instance))
+    reached = olc.analyse(str(padded))
+    assert reached.json["per_state"]["Z"]["reached"] is False
+    assert reached.per_state("V_star")[-1] is None
+    assert same_report(reached.json, tool_report(olc_check, str(padded)))
+    every = olc.analyse(str(padded), all_states=True)
+    assert every.json["all_states"] is True
+    assert every.per_state("V_star")[-1] == Fraction(5)
+    assert same_report(every.json, tool_report(olc_check, str(padded), "--all-states"))
