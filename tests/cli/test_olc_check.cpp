@@ -187,7 +187,7 @@ TEST(OlcCheckJson, UnreachedStatesAreNullUnlessAllStates) {
   ASSERT_EQ(z.size(), report["per_state"]["A"].size());
   for (const auto& [key, value] : report["per_state"]["A"].items()) {
     ASSERT_TRUE(z.contains(key)) << key;
-    if (key != "reached") EXPECT_TRUE(z[key].is_null()) << key;
+    EXPECT_EQ(z[key].is_null(), key != "reached") << key;
   }
   auto every = run_on_text(instance, "--json --all-states");
   ASSERT_EQ(every.exit_code, 0) << every.err;
