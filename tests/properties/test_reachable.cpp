@@ -269,7 +269,8 @@ Instance<Rational> segments_with_cycle(int length) {
 // (c) The cycle of 300 unreached states costs nothing in exact mode. Its
 // whole analysis took 72 s (olc_check --scalar exact, before the analysis was
 // restricted to the closure); the reached analysis measured 2 to 7 ms here
-// (2 cores at load 4). The bound is 10x the worst of those, 0.07 s.
+// (2 cores at load 4). The bound, 5 s, is far below the old cost and far above
+// the new one even under the sanitizers or a loaded CI machine.
 TEST(Reachable, ThreeHundredUnreachedStatesCostNothing) {
   const auto pad = segments_with_cycle(300);
   const auto start = std::chrono::steady_clock::now();
@@ -277,7 +278,7 @@ TEST(Reachable, ThreeHundredUnreachedStatesCostNothing) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.not_reached(), 300);
   EXPECT_EQ(r.analysis.instance->mdp.num_states(), 3);
-  EXPECT_LT(seconds, 0.07);
+  EXPECT_LT(seconds, 5.0);
   const auto original = read_instance_file(std::string(OLC_SOURCE_DIR) + "/examples/segments.json");
   const auto today = analyse_instance(original);
   for (int s = 0; s < 3; ++s) expect_same_at_state(r, s, today, s);
