@@ -78,7 +78,7 @@ set_target_properties(olc_kernel PROPERTIES EXPORT_NAME kernel)
 # Python module.
 add_library(olc_check_report cli/check_report.cpp)
 target_link_libraries(olc_check_report PUBLIC olc_kernel)
-add_executable(olc_check cli/olc_check.cpp)
+add_executable(olc_check cli/olc_check.cpp cli/check_text.cpp)
 target_link_libraries(olc_check PRIVATE olc_check_report olc_importers CLI11::CLI11)
 
 # Importers (docs/importers.md): a library any tool can link, and olc_import.
