@@ -279,11 +279,16 @@ json report_json(const Instance<S>& instance, const ReachedAnalysis<S>& reached,
   // A state the data never reaches keeps every key, each null.
   json not_reached = nullptr;
   json per_state = json::object();
+  // State names are distinct (the reader checks), so entries are appended
+  // without ordered_json's linear search for the key, which made the report
+  // quadratic in the number of states.
+  auto& entries = per_state.get_ref<json::object_t&>();
+  entries.reserve(static_cast<std::size_t>(instance.mdp.num_states()));
   for (int s = 0; s < instance.mdp.num_states(); ++s) {
     const auto& state_name = instance.mdp.state_names[static_cast<std::size_t>(s)];
     const int analysed = reached.analysed(s);
     if (analysed >= 0) {
-      per_state[state_name] = state_entry(analysed);
+      entries.emplace_back(state_name, state_entry(analysed));
       continue;
     }
     if (not_reached.is_null()) {
@@ -291,9 +296,9 @@ json report_json(const Instance<S>& instance, const ReachedAnalysis<S>& reached,
       for (auto& item : not_reached.items()) item.value() = nullptr;
       not_reached["reached"] = false;
     }
-    per_state[state_name] = not_reached;
+    entries.emplace_back(state_name, not_reached);
   }
-  out["per_state"] = per_state;
+  out["per_state"] = std::move(per_state);
   out["uncovered_states"] = {{"V_ac", list(a.v_ac.uncovered)},
                              {"V_plus_n", list(a.v_plus_n.uncovered)},
                              {"V_plus_ac", chunks ? list(a.v_plus_ac.uncovered) : json(nullptr)},
