@@ -13,12 +13,15 @@ dir=${1:-build-asan}
 shift || true
 jobs=${OLC_JOBS:-1}
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# The shared sanitizer runtime (so that Python can preload it, below), found
+# at run time through an rpath to clang's runtime directory.
+runtime="$(${CXX:-clang++} -print-file-name=libclang_rt.asan-x86_64.so)"
+link="-fsanitize=address,undefined -shared-libsan -Wl,-rpath,$(dirname "$runtime")"
 # -O1 with line tables only: stack traces keep file and line, and the build
 # takes far less time than RelWithDebInfo's -O2 -g.
 CXX=${CXX:-clang++} cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined -shared-libsan" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined -shared-libsan"
+  -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link"
 cmake --build "$dir" -j "$jobs"
 # A sanitizer report ends the test with a non-zero status (abort_on_error,
 # halt_on_error); leaks are reported at exit.
@@ -26,9 +29,9 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 ctest --test-dir "$dir" --output-on-failure -j "$jobs" -LE 'fuzz|python' "$@"
 # The Python module runs inside /usr/bin/python3, which is not instrumented:
-# the shared sanitizer runtime (-shared-libsan above) is preloaded, and
+# the shared sanitizer runtime is preloaded, and
 # leaks are not checked (the interpreter keeps its objects at exit).
 if [ -d "$dir/python" ]; then
-  LD_PRELOAD="$(${CXX:-clang++} -print-file-name=libclang_rt.asan-x86_64.so)" ASAN_OPTIONS=abort_on_error=1:detect_leaks=0 \
+  LD_PRELOAD="$runtime" ASAN_OPTIONS=abort_on_error=1:detect_leaks=0 \
     ctest --test-dir "$dir" --output-on-failure -L python "$@"
 fi
