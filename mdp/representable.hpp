@@ -12,16 +12,21 @@
 
 namespace olc {
 
-inline void require_double(const Rational& q, const std::string& path) {
+// Its double holds q: finite, and not 0 unless q is.
+inline bool fits_double(const Rational& q) {
   const double d = q.convert_to<double>();
-  if (!std::isfinite(d))
+  return std::isfinite(d) && (d != 0 || q == 0);
+}
+
+inline void require_double(const Rational& q, const std::string& path) {
+  if (fits_double(q)) return;
+  if (!std::isfinite(q.convert_to<double>()))
     throw InputError(path,
                      "the value does not fit a double (its magnitude exceeds 1.8e308); use --scalar exact or "
                      "--scalar mpfr");
-  if (d == 0 && q != 0)
-    throw InputError(path,
-                     "the value is non-zero but underflows to 0 in a double; use --scalar exact or "
-                     "--scalar mpfr");
+  throw InputError(path,
+                   "the value is non-zero but underflows to 0 in a double; use --scalar exact or "
+                   "--scalar mpfr");
 }
 
 inline void require_double(const DataDistribution<Rational>& data, const Mdp<Rational>& mdp) {

@@ -3,14 +3,22 @@
 #include "solvers/semi_mdp.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <boost/multiprecision/eigen.hpp>
 #include <cmath>
 #include <limits>
+#include <optional>
+
+#include "mdp/representable.hpp"
 
 namespace olc {
 
+namespace {
+
+// The whole system (I - d P) V = r in one dense LU: the floating modes, whose
+// last bits depend on the order of operations.
 template <class S>
-std::vector<S> evaluate_choice(const SemiMdp<S>& model, const std::vector<int>& choice) {
+std::vector<S> evaluate_choice_dense(const SemiMdp<S>& model, const std::vector<int>& choice) {
   const int n = model.size();
   using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
   using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
@@ -29,19 +37,160 @@ std::vector<S> evaluate_choice(const SemiMdp<S>& model, const std::vector<int>& 
   return value;
 }
 
+template <class S>
+const Option<S>* chosen_option(const SemiMdp<S>& model, const std::vector<int>& choice, int s) {
+  const auto& options = model.options[static_cast<std::size_t>(s)];
+  return options.empty() ? nullptr : &options[static_cast<std::size_t>(choice[static_cast<std::size_t>(s)])];
+}
+
+// One component, every component it reaches already in `value`: their terms
+// move to the right-hand side. `position` maps a state to its index in the
+// component (-1 outside it) and is restored on return.
+template <class S>
+void solve_component(const SemiMdp<S>& model, const std::vector<int>& choice, const std::vector<int>& component,
+                     std::vector<int>& position, std::vector<S>& value) {
+  if (component.size() == 1) {
+    // V_s = (r + d sum_{t != s} p_t V_t) / (1 - d p_ss)
+    const int s = component.front();
+    const Option<S>* o = chosen_option(model, choice, s);
+    if (!o) {
+      value[static_cast<std::size_t>(s)] = S(0);
+      return;
+    }
+    S stay(0), onward(0);
+    for (const auto& [t, p] : o->next)
+      if (t == s)
+        stay += p;
+      else
+        onward += p * value[static_cast<std::size_t>(t)];
+    const S denominator = S(1) - o->discount * stay;
+    if (denominator == S(0))
+      throw std::runtime_error("policy evaluation: state " + std::to_string(s) +
+                               " returns to itself with probability 1 at discount 1 (a singular system)");
+    value[static_cast<std::size_t>(s)] = (o->reward + o->discount * onward) / denominator;
+    return;
+  }
+  const int k = static_cast<int>(component.size());
+  for (int i = 0; i < k; ++i) position[static_cast<std::size_t>(component[static_cast<std::size_t>(i)])] = i;
+  using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+  Matrix system = Matrix::Identity(k, k);
+  Vector rhs = Vector::Zero(k);
+  for (int i = 0; i < k; ++i) {
+    const Option<S>* o = chosen_option(model, choice, component[static_cast<std::size_t>(i)]);
+    if (!o) continue;  // never: a state without options has no arcs, a component of its own
+    S onward(0);
+    for (const auto& [t, p] : o->next) {
+      const int j = position[static_cast<std::size_t>(t)];
+      if (j >= 0)
+        system(i, j) -= o->discount * p;
+      else
+        onward += p * value[static_cast<std::size_t>(t)];
+    }
+    rhs(i) = o->reward + o->discount * onward;
+  }
+  Vector solution = system.partialPivLu().solve(rhs);
+  for (int i = 0; i < k; ++i) {
+    value[static_cast<std::size_t>(component[static_cast<std::size_t>(i)])] = solution(i);
+    position[static_cast<std::size_t>(component[static_cast<std::size_t>(i)])] = -1;
+  }
+}
+
+template <class S>
+std::vector<S> evaluate_choice_by_components(const SemiMdp<S>& model, const std::vector<int>& choice) {
+  const int n = model.size();
+  std::vector<std::vector<int>> arcs(static_cast<std::size_t>(n));
+  for (int s = 0; s < n; ++s)
+    if (const Option<S>* o = chosen_option(model, choice, s))
+      for (const auto& [t, p] : o->next)
+        if (p != S(0)) arcs[static_cast<std::size_t>(s)].push_back(t);
+  std::vector<S> value(static_cast<std::size_t>(n), S(0));
+  std::vector<int> position(static_cast<std::size_t>(n), -1);
+  for (const auto& component : detail::components_sinks_first(arcs)) {
+    solve_component(model, choice, component, position, value);
+    run_control().tick();  // progress and the time limit: one component solved
+  }
+  return value;
+}
+
+}  // namespace
+
+template <class S>
+std::vector<S> evaluate_choice(const SemiMdp<S>& model, const std::vector<int>& choice) {
+  if constexpr (is_exact<S>())
+    return evaluate_choice_by_components(model, choice);
+  else
+    return evaluate_choice_dense(model, choice);
+}
+
 }  // namespace olc
 
 namespace olc::detail {
 
+std::vector<std::vector<int>> components_sinks_first(const std::vector<std::vector<int>>& arcs) {
+  const int n = static_cast<int>(arcs.size());
+  std::vector<int> index(static_cast<std::size_t>(n), -1), low(static_cast<std::size_t>(n), 0);
+  std::vector<char> on_stack(static_cast<std::size_t>(n), 0);
+  std::vector<int> stack;                         // Tarjan's stack of open states
+  std::vector<std::pair<int, std::size_t>> path;  // the depth-first path: state, next arc to follow
+  std::vector<std::vector<int>> components;
+  int counter = 0;
+  auto open = [&](int s) {
+    index[static_cast<std::size_t>(s)] = low[static_cast<std::size_t>(s)] = counter++;
+    stack.push_back(s), on_stack[static_cast<std::size_t>(s)] = 1;
+    path.push_back({s, 0});
+  };
+  for (int root = 0; root < n; ++root) {
+    if (index[static_cast<std::size_t>(root)] >= 0) continue;
+    open(root);
+    while (!path.empty()) {
+      const int s = path.back().first;
+      const auto& out = arcs[static_cast<std::size_t>(s)];
+      if (path.back().second < out.size()) {
+        const int t = out[path.back().second++];
+        if (index[static_cast<std::size_t>(t)] < 0)
+          open(t);
+        else if (on_stack[static_cast<std::size_t>(t)])
+          low[static_cast<std::size_t>(s)] =
+              std::min(low[static_cast<std::size_t>(s)], index[static_cast<std::size_t>(t)]);
+        continue;
+      }
+      path.pop_back();
+      if (!path.empty()) {
+        const int parent = path.back().first;
+        low[static_cast<std::size_t>(parent)] =
+            std::min(low[static_cast<std::size_t>(parent)], low[static_cast<std::size_t>(s)]);
+      }
+      if (low[static_cast<std::size_t>(s)] != index[static_cast<std::size_t>(s)]) continue;
+      std::vector<int> component;
+      int t;
+      do {
+        t = stack.back(), stack.pop_back();
+        on_stack[static_cast<std::size_t>(t)] = 0;
+        component.push_back(t);
+      } while (t != s);
+      components.push_back(std::move(component));
+    }
+  }
+  return components;
+}
+
 template <class S>
-SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize) {
+SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize, const std::vector<int>* initial) {
   const int n = model.size();
   const S tolerance = improvement_tolerance<S>();
   SemiMdpSolution<S> solution;
   solution.choice.assign(static_cast<std::size_t>(n), 0);
+  if (initial && initial->size() == solution.choice.size())
+    for (int s = 0; s < n; ++s) {
+      const int o = (*initial)[static_cast<std::size_t>(s)];
+      if (o >= 0 && o < static_cast<int>(model.options[static_cast<std::size_t>(s)].size()))
+        solution.choice[static_cast<std::size_t>(s)] = o;
+    }
   for (int iteration = 0;; ++iteration) {
-    run_control().tick();  // progress: one policy-iteration sweep
+    run_control().tick();  // progress and the time limit: one policy-iteration round
     solution.value = evaluate_choice(model, solution.choice);
+    ++solution.policy_rounds;
     bool changed = false;
     for (int s = 0; s < n; ++s) {
       const auto& options = model.options[static_cast<std::size_t>(s)];
@@ -54,9 +203,23 @@ SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize) {
       }
       solution.choice[static_cast<std::size_t>(s)] = current;
     }
-    if (!changed) return solution;
+    if (!changed) break;
     if (iteration > 100000) throw std::runtime_error("policy iteration did not converge");
   }
+  if constexpr (is_exact<S>()) {
+    // No option improves: value is the exact optimum whatever the start, and
+    // the choice the first option attaining it (not the start's tie-break).
+    for (int s = 0; s < n; ++s) {
+      const auto& options = model.options[static_cast<std::size_t>(s)];
+      for (int o = 0; o < static_cast<int>(options.size()); ++o)
+        if (option_value(options[static_cast<std::size_t>(o)], solution.value) ==
+            solution.value[static_cast<std::size_t>(s)]) {
+          solution.choice[static_cast<std::size_t>(s)] = o;
+          break;
+        }
+    }
+  }
+  return solution;
 }
 
 namespace {
@@ -204,13 +367,50 @@ S certified_error(const SemiMdp<S>& model, const std::vector<S>& value, bool max
   }
 }
 
+namespace {
+
+// The model in double when every number of it fits one and every discount is
+// below 1 (value iteration then converges); nullopt otherwise.
+std::optional<SemiMdp<double>> double_copy(const SemiMdp<Rational>& model) {
+  SemiMdp<double> copy;
+  copy.options.resize(model.options.size());
+  for (std::size_t s = 0; s < model.options.size(); ++s)
+    for (const auto& o : model.options[s]) {
+      if (!fits_double(o.reward) || !fits_double(o.discount) || o.discount >= 1) return std::nullopt;
+      Option<double> d{to_double(o.reward), to_double(o.discount), {}};
+      d.next.reserve(o.next.size());
+      for (const auto& [t, p] : o.next) {
+        if (!fits_double(p)) return std::nullopt;
+        d.next.push_back({t, to_double(p)});
+      }
+      copy.options[s].push_back(std::move(d));
+    }
+  return copy;
+}
+
+}  // namespace
+
 template <class S>
 SemiMdpSolution<S> solve_semi_mdp(const SemiMdp<S>& model, bool maximize) {
   SemiMdpSolution<S> solution;
-  if constexpr (std::is_same_v<S, double>)
+  if constexpr (std::is_same_v<S, double>) {
     solution = detail::value_iteration(model, maximize);
-  else
+    solution.method = "value iteration in double, certified error bound";
+  } else if constexpr (is_exact<S>()) {
+    // Storm's exact mode: the float policy is a guess, exact policy iteration
+    // from it ends at the exact optimum whatever the guess was.
+    if (const auto copy = double_copy(model)) {
+      const auto guess = detail::value_iteration(*copy, maximize);
+      solution = detail::policy_iteration(model, maximize, &guess.choice);
+      solution.method = "policy iteration, warm-started by value iteration in double, SCC-wise exact LU";
+    } else {
+      solution = detail::policy_iteration(model, maximize);
+      solution.method = "policy iteration from the first options, SCC-wise exact LU";
+    }
+  } else {
     solution = detail::policy_iteration(model, maximize);
+    solution.method = "policy iteration from the first options, dense LU in MPFR";
+  }
   if constexpr (!is_exact<S>())
     solution.error_bound = std::max(solution.error_bound, certified_error(model, solution.value, maximize));
   return solution;

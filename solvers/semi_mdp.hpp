@@ -1,13 +1,17 @@
 // One solver for every value in olc: a semi-MDP in which each state offers
 // options, each a (reward, discount, next-state law) triple. A primitive
 // action is an option with discount gamma; a chunk executed open-loop is one
-// with discount gamma^h. Exact scalars: policy iteration with dense LU
-// (Eigen over Boost.Multiprecision), exact comparisons. double: value
-// iteration with a certified error bound.
+// with discount gamma^h. Rational: policy iteration warm-started by value
+// iteration in double, each policy evaluated component by component
+// (strongly connected components of the chosen options, solved sinks first),
+// exact comparisons. MPFR: policy iteration from the first options, dense LU
+// (Eigen over Boost.Multiprecision). double: value iteration with a certified
+// error bound.
 #pragma once
 
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -34,6 +38,8 @@ struct SemiMdpSolution {
   std::vector<S> value;
   std::vector<int> choice;  // the option attaining value (first one on ties)
   S error_bound{0};         // sup-norm bound on |value - exact value| (0 in exact arithmetic)
+  std::string method;       // how the values were computed, for a report to say
+  int policy_rounds = 0;    // policy evaluations done (0: value iteration alone)
 };
 
 // The smallest difference counted as an improvement or a tie-breaker: 0 in
@@ -63,6 +69,9 @@ S option_value(const Option<S>& o, const std::vector<S>& value) {
 }
 
 // Value of a fixed choice of option per state: solves (I - d P) V = r.
+// Rational: by strongly connected components of the graph of the chosen
+// options, sinks first; a single state in closed form, a larger component by
+// dense LU restricted to it. MPFR and double: one dense LU over all states.
 template <class S>
 std::vector<S> evaluate_choice(const SemiMdp<S>& model, const std::vector<int>& choice);
 
@@ -73,8 +82,16 @@ bool better(const S& candidate, const S& incumbent, bool maximize, const S& tole
   return maximize ? candidate > incumbent + tolerance : candidate < incumbent - tolerance;
 }
 
+// Strongly connected components of the graph with arcs arcs[s], sinks
+// first: a component comes after every component it reaches (Tarjan's
+// order). Iterative, so no input can overflow the call stack.
+std::vector<std::vector<int>> components_sinks_first(const std::vector<std::vector<int>>& arcs);
+
+// From `initial` (a choice per state) or the first option of every state,
+// until no option is better by improvement_tolerance. Rational: the returned
+// choice is then the first option attaining the value at each state.
 template <class S>
-SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize);
+SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize, const std::vector<int>* initial = nullptr);
 
 // Value iteration on the model in flat (CSR) arrays, from `initial` (a
 // previous solution, say) or 0, with the stopping rule |V_{k+1} - V_k|
@@ -89,8 +106,9 @@ SemiMdpSolution<double> value_iteration(const SemiMdp<double>& model, bool maxim
                                         const std::vector<double>* initial = nullptr);
 
 // Compiled once per scalar in solvers/semi_mdp.cpp.
-#define OLC_SEMI_MDP_DETAIL_INSTANTIATIONS(PREFIX, S) \
-  PREFIX template SemiMdpSolution<S> policy_iteration<S>(const SemiMdp<S>& model, bool maximize);
+#define OLC_SEMI_MDP_DETAIL_INSTANTIATIONS(PREFIX, S)                                            \
+  PREFIX template SemiMdpSolution<S> policy_iteration<S>(const SemiMdp<S>& model, bool maximize, \
+                                                         const std::vector<int>* initial);
 OLC_FOR_EACH_SCALAR(OLC_SEMI_MDP_DETAIL_INSTANTIATIONS, extern)
 
 }  // namespace detail
