@@ -192,32 +192,47 @@ SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize, cons
     solution.value = evaluate_choice(model, solution.choice);
     ++solution.policy_rounds;
     bool changed = false;
+    // Rational: the first option attaining the current value, per state; the
+    // choice once no option improves.
+    std::vector<int> first_attaining(is_exact<S>() ? static_cast<std::size_t>(n) : 0);
     for (int s = 0; s < n; ++s) {
       const auto& options = model.options[static_cast<std::size_t>(s)];
       if (options.empty()) continue;
       int current = solution.choice[static_cast<std::size_t>(s)];
-      S best = option_value(options[static_cast<std::size_t>(current)], solution.value);
-      for (int o = 0; o < static_cast<int>(options.size()); ++o) {
-        S q = option_value(options[static_cast<std::size_t>(o)], solution.value);
-        if (better(q, best, maximize, tolerance)) best = q, current = o, changed = true;
+      if constexpr (is_exact<S>()) {
+        // The evaluation holds exactly: the current option's value is V(s),
+        // so only the other options need a backup.
+        const int chosen = current;
+        const S& value = solution.value[static_cast<std::size_t>(s)];
+        S best = value;
+        int first = chosen;
+        for (int o = 0; o < static_cast<int>(options.size()); ++o) {
+          if (o == chosen) continue;
+          S q = option_value(options[static_cast<std::size_t>(o)], solution.value);
+          if (o < first && q == value) first = o;
+          if (better(q, best, maximize, tolerance)) best = std::move(q), current = o, changed = true;
+        }
+        first_attaining[static_cast<std::size_t>(s)] = first;
+      } else {
+        S best = option_value(options[static_cast<std::size_t>(current)], solution.value);
+        for (int o = 0; o < static_cast<int>(options.size()); ++o) {
+          S q = option_value(options[static_cast<std::size_t>(o)], solution.value);
+          if (better(q, best, maximize, tolerance)) best = q, current = o, changed = true;
+        }
       }
       solution.choice[static_cast<std::size_t>(s)] = current;
     }
-    if (!changed) break;
-    if (iteration > 100000) throw std::runtime_error("policy iteration did not converge");
-  }
-  if constexpr (is_exact<S>()) {
-    // No option improves: value is the exact optimum whatever the start, and
-    // the choice the first option attaining it (not the start's tie-break).
-    for (int s = 0; s < n; ++s) {
-      const auto& options = model.options[static_cast<std::size_t>(s)];
-      for (int o = 0; o < static_cast<int>(options.size()); ++o)
-        if (option_value(options[static_cast<std::size_t>(o)], solution.value) ==
-            solution.value[static_cast<std::size_t>(s)]) {
-          solution.choice[static_cast<std::size_t>(s)] = o;
-          break;
-        }
+    if (!changed) {
+      // No option improves: the value is the exact optimum whatever the
+      // start, and the choice the first option attaining it (not the start's
+      // tie-break).
+      if constexpr (is_exact<S>())
+        for (int s = 0; s < n; ++s)
+          if (!model.options[static_cast<std::size_t>(s)].empty())
+            solution.choice[static_cast<std::size_t>(s)] = first_attaining[static_cast<std::size_t>(s)];
+      break;
     }
+    if (iteration > 100000) throw std::runtime_error("policy iteration did not converge");
   }
   return solution;
 }

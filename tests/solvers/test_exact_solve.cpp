@@ -285,3 +285,32 @@ TEST(ExactSolve, ChainOfCyclesOf300StatesIsFast) {
   expect_optimal(model, solution, true, "chain of cycles");
   EXPECT_LT(seconds, 1.5);
 }
+
+// The run control hears of every solved component, so --timeout stops a long
+// exact evaluation between components, naming the stage that was running.
+TEST(ExactSolve, EvaluationTicksPerComponentAndStopsAtTheDeadline) {
+  const int n = 50;  // a chain: 50 components of one state
+  SemiMdp<Rational> model;
+  model.options.resize(n);
+  for (int s = 0; s < n; ++s)
+    model.options[static_cast<std::size_t>(s)].push_back(
+        {Rational(1), Rational(1, 2), {{s + 1 < n ? s + 1 : s, Rational(1)}}});
+  const std::vector<int> choice(n, 0);
+  std::uint64_t done = 0;
+  RunControl::Sink sink;
+  sink.update = [&](const std::string&, std::uint64_t units, std::uint64_t) { done = units; };
+  sink.interval = RunControl::Clock::duration::zero();
+  run_control().set_sink(sink);
+  run_control().begin("an exact evaluation");
+  evaluate_choice(model, choice);
+  EXPECT_EQ(done, static_cast<std::uint64_t>(n));
+  run_control().set_deadline(RunControl::Clock::now() - std::chrono::seconds(1));
+  try {
+    evaluate_choice(model, choice);
+    ADD_FAILURE() << "no TimeoutError past the deadline";
+  } catch (const TimeoutError& e) {
+    EXPECT_EQ(e.stage, "an exact evaluation");
+  }
+  run_control().set_deadline(std::nullopt);
+  run_control().set_sink({});
+}
