@@ -408,7 +408,7 @@ std::optional<SemiMdp<double>> double_copy(const SemiMdp<Rational>& model) {
 template <class S>
 SemiMdpSolution<S> solve_semi_mdp(const SemiMdp<S>& model, bool maximize) {
   SemiMdpSolution<S> solution;
-  if constexpr (std::is_same_v<S, double>) {
+  if constexpr (ScalarTraits<S>::iterative_solves) {
     solution = detail::value_iteration(model, maximize);
     solution.method = "value iteration in double, certified error bound";
   } else if constexpr (is_exact<S>()) {
