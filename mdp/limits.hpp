@@ -28,6 +28,11 @@ struct Limits {
   }
 };
 
+// The accuracy double value iteration certifies before it stops, relative to
+// the value scale max|r| / (1 - gamma) (solvers/semi_mdp.hpp); its error
+// bound is then checked a posteriori (docs/verdicts.md).
+inline constexpr double value_iteration_target = 1e-11;
+
 // The largest --max-chunks the tools accept (past it, lower h instead).
 constexpr std::uint64_t max_chunks_flag = std::uint64_t{1} << 62;
 

@@ -63,6 +63,8 @@ struct ScalarTraits<Rational> {
   static constexpr bool thread_safe = true;        // the parallel maps may split work across threads
   static constexpr bool iterative_solves = false;  // values by policy iteration with exact linear solves
   static Rational unit_roundoff() { return Rational(0); }
+  // The smallest difference the solvers count as an improvement or a tie-breaker.
+  static Rational improvement_tolerance() { return Rational(0); }
 };
 
 template <>
@@ -76,6 +78,9 @@ struct ScalarTraits<Mpfr> {
   static Mpfr unit_roundoff() {
     return boost::multiprecision::pow(Mpfr(10), 1 - static_cast<int>(Mpfr::default_precision()));
   }
+  static Mpfr improvement_tolerance() {  // a few hundred ulps of the precision
+    return boost::multiprecision::pow(Mpfr(10), -static_cast<int>(Mpfr::default_precision()) + 10);
+  }
 };
 
 template <>
@@ -85,6 +90,7 @@ struct ScalarTraits<double> {
   static constexpr bool thread_safe = true;
   static constexpr bool iterative_solves = true;  // value iteration: a dense solve would not scale
   static double unit_roundoff() { return std::ldexp(1.0, -53); }
+  static double improvement_tolerance() { return 1e-12; }
 };
 
 template <class S>

@@ -141,7 +141,7 @@ ChunkChoiceSolution<S> solve_chunk_choice(const Mdp<S>& mdp, int h, const std::v
     // One option per state: a policy evaluation (value iteration in double,
     // where a dense solve would not scale).
     if constexpr (ScalarTraits<S>::iterative_solves)
-      out.value = detail::value_iteration(model, maximize, detail::value_iteration_target, &out.value)
+      out.value = detail::value_iteration(model, maximize, value_iteration_target, &out.value)
                       .value;  // from the last policy's value
     else
       out.value = evaluate_choice(model, zeros);

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "mdp/limits.hpp"
 #include "mdp/run_control.hpp"
 #include "mdp/scalar.hpp"
 
@@ -42,16 +43,11 @@ struct SemiMdpSolution {
   int policy_rounds = 0;    // policy evaluations done (0: value iteration alone)
 };
 
-// The smallest difference counted as an improvement or a tie-breaker: 0 in
-// exact arithmetic; in floating modes a few hundred ulps of the precision.
+// The smallest difference counted as an improvement or a tie-breaker
+// (ScalarTraits, mdp/scalar.hpp).
 template <class S>
 S improvement_tolerance() {
-  if constexpr (std::is_same_v<S, double>)
-    return 1e-12;
-  else if constexpr (std::is_same_v<S, Mpfr>)
-    return boost::multiprecision::pow(Mpfr(10), -static_cast<int>(Mpfr::default_precision()) + 10);
-  else
-    return S(0);
+  return ScalarTraits<S>::improvement_tolerance();
 }
 
 // Options with the same reward, discount and law have the same value in
@@ -99,8 +95,8 @@ SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize, cons
 // bound (contraction). When every option has the same discount d and none
 // leads to a state without options, the tighter span rule: MacQueen's bounds,
 // d/(1-d) (max - min of V_{k+1} - V_k) / 2 <= target, about the midpoint.
-// The target is relative to the value scale max|r| / (1 - d).
-inline constexpr double value_iteration_target = 1e-11;
+// The target is relative to the value scale max|r| / (1 - d)
+// (value_iteration_target, mdp/limits.hpp).
 SemiMdpSolution<double> value_iteration(const SemiMdp<double>& model, bool maximize,
                                         double relative_target = value_iteration_target,
                                         const std::vector<double>* initial = nullptr);

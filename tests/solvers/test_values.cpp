@@ -186,7 +186,7 @@ TEST(ValuesProperty, ValueIterationWithinItsCertifiedBound) {
     for (bool maximize : {true, false})
       for (const std::vector<double>* initial : {static_cast<const std::vector<double>*>(nullptr), &far}) {
         auto e = detail::policy_iteration(exact_model, maximize);
-        auto d = detail::value_iteration(model, maximize, detail::value_iteration_target, initial);
+        auto d = detail::value_iteration(model, maximize, value_iteration_target, initial);
         const double bound = std::max(d.error_bound, certified_error(model, d.value, maximize));
         EXPECT_GT(bound, 0.0);
         for (int s = 0; s < model.size(); ++s)
