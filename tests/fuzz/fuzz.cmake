@@ -37,7 +37,8 @@ if(OLC_FUZZ)
       list(APPEND olc_kernel_sources ${source})
     endforeach()
   endforeach()
-  add_executable(fuzz_pipeline fuzz/fuzz_pipeline.cpp ${olc_kernel_sources})
+  # olc_check's analysis entry (check_analysis) too.
+  add_executable(fuzz_pipeline fuzz/fuzz_pipeline.cpp ${olc_kernel_sources} ${PROJECT_SOURCE_DIR}/cli/check_report.cpp)
   target_include_directories(fuzz_pipeline PRIVATE ${PROJECT_SOURCE_DIR} ${OLC_GENERATED_INCLUDE_DIR})
   target_link_libraries(fuzz_pipeline PRIVATE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json olc::mpfr
                                               olc::gmp)

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <string>
 
+#include "cli/check_report.hpp"
 #include "mdp/json_io.hpp"
 #include "mdp/representable.hpp"
 #include "properties/analysis.hpp"
@@ -87,12 +88,11 @@ void check_result(const Analysis<S>& a) {
 
 template <class S>
 void analyse(const Instance<S>& instance, const Instance<Rational>* exact) {
-  AnalysisOptions options;
-  options.max_chunks = 5000;
-  options.max_tie_breaks = 8;
-  auto a = analyse_instance(instance, options);
-  if (exact) recheck_exactly(a, *exact, options);
-  check_result(a);
+  // olc_check's own analysis (cli/check_report.hpp): the states the data
+  // reaches, then the exact re-check of undecided rows.
+  CheckSettings settings;
+  settings.max_chunks = 5000;
+  check_result(check_analysis(instance, settings, exact).analysis);
 }
 
 void run(const std::string& text) {
