@@ -72,6 +72,12 @@ int main(int argc, char** argv) {
   bool json_output = false, quiet = false;
   std::string labels;
   for (const auto& l : searchable_labels()) labels += (labels.empty() ? "" : ", ") + l;
+  // CLI11 reads "-1" into an unsigned option as 2^64 - 1: a count or seed
+  // must not start with a sign.
+  const auto whole_number = [](const std::string& text) {
+    return !text.empty() && (text[0] == '-' || text[0] == '+') ? std::string("must be a whole number >= 0, got ") + text
+                                                               : std::string();
+  };
   app.add_option("label", o.label, "the paper's label of the result to push: " + labels)->required();
   app.add_option("--states", o.states, "number of states |S| (1 to 8)")->capture_default_str();
   app.add_option("--actions", o.actions, "number of actions |A| (1 to 6)")->capture_default_str();
@@ -90,9 +96,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--budget", o.budget_seconds, "seconds of double search (the exact re-evaluation comes after)")
       ->capture_default_str();
+  app.add_option("--max-evaluations", o.max_evaluations,
+                 "stop the double search after this many evaluations in all (split across restarts, at least one "
+                 "each), or at the "
+                 "budget if that comes first; 0: no cap. Under the cap alone a seed always follows the same path")
+      ->check(whole_number)
+      ->capture_default_str();
   app.add_option("--seed", o.seed,
-                 "seed of the search's random choices (the search is bounded by time, so a rerun with the same "
-                 "seed follows the same path only as far as its budget lets it)")
+                 "seed of the search's random choices (bounded by time, a rerun with the same seed follows the same "
+                 "path only as far as its budget lets it; bounded by --max-evaluations, always)")
+      ->check(whole_number)
       ->capture_default_str();
   app.add_option("--restarts", o.restarts, "random restarts; each gets an equal share of the budget")
       ->capture_default_str();
@@ -187,7 +200,8 @@ int main(int argc, char** argv) {
               << result.evaluations << " instances searched"
               << (result.rejection.empty() ? std::string()
                                            : " (last exact rejection: " + shortened(result.rejection, 500) + ")")
-              << "; try a larger --budget or other sizes\n";
+              << (o.max_evaluations ? "; try a larger --budget or --max-evaluations, or other sizes\n"
+                                    : "; try a larger --budget or other sizes\n");
     return exit_none_in_scope;
   }
   // The instance, with what the search found in its description.
@@ -226,6 +240,7 @@ int main(int argc, char** argv) {
     out["seed"] = o.seed;
     out["star_everywhere"] = o.star_everywhere;
     out["budget_seconds"] = o.budget_seconds;
+    out["max_evaluations"] = o.max_evaluations;
     out["seconds"] = result.seconds;
     out["evaluations"] = result.evaluations;
     out["in_scope"] = result.in_scope;

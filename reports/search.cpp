@@ -473,17 +473,32 @@ class Searcher {
     for (int restart = 0; restart < o_.restarts && !stop(); ++restart) {
       p.restart = restart + 1;
       const double until = o_.budget_seconds * (restart + 1) / o_.restarts;
+      const std::uint64_t evaluations_until =
+          o_.max_evaluations * static_cast<std::uint64_t>(restart + 1) / static_cast<std::uint64_t>(o_.restarts);
+      auto slot_open = [&] {
+        return elapsed() < until && (o_.max_evaluations == 0 || p.evaluations < evaluations_until) && !stop();
+      };
       Genome current = random_genome();
       std::optional<double> current_value = score(current);
       ++p.evaluations;
       // A random start out of scope: redraw (a few times) before climbing.
-      for (int tries = 0; !current_value && tries < 50 && elapsed() < until && !stop(); ++tries) {
+      for (int tries = 0; !current_value && tries < 50 && slot_open(); ++tries) {
         current = random_genome();
         current_value = score(current);
         ++p.evaluations;
       }
       const double slot_start = elapsed();
-      while (elapsed() < until && !stop()) {
+      const std::uint64_t slot_first = p.evaluations;
+      // The fraction of the slot left: of its evaluations under the cap (so
+      // the path does not depend on the machine's speed), else of its time.
+      auto slot_left = [&] {
+        if (o_.max_evaluations != 0)
+          return evaluations_until <= slot_first ? 0.0
+                                                 : 1.0 - static_cast<double>(p.evaluations - slot_first) /
+                                                             static_cast<double>(evaluations_until - slot_first);
+        return std::max(0.0, 1.0 - (elapsed() - slot_start) / std::max(1e-9, until - slot_start));
+      };
+      while (slot_open()) {
         Genome next = current_value ? mutate(current) : random_genome();
         const auto value = score(next, std::min(pool_floor(), current_value.value_or(-1e300)));
         ++p.evaluations;
@@ -496,7 +511,7 @@ class Searcher {
             if (improved) improved(p);
           }
           // Simulated annealing on the objective, cooling over the slot.
-          const double left = std::max(0.0, 1.0 - (elapsed() - slot_start) / std::max(1e-9, until - slot_start));
+          const double left = std::max(0.0, slot_left());
           const double temperature = 0.02 * left * std::max(1e-3, std::fabs(current_value.value_or(1.0)));
           if (!current_value || *value >= *current_value ||
               (temperature > 0 && unit() < std::exp((*value - *current_value) / temperature))) {

@@ -35,6 +35,11 @@ struct SearchOptions {
   int components = 2;             // most random components of D
   DataRepresentation representation = DataRepresentation::mixed;
   double budget_seconds = 30;
+  // At most this many double evaluations in all (0: no cap; at least one per
+  // restart), split across the restarts like the budget; the search stops at whichever comes first, and
+  // under the cap alone its path depends on the seed only, not on the
+  // machine's speed.
+  std::uint64_t max_evaluations = 0;
   std::uint64_t seed = 1;
   int restarts = 8;
   SearchObjective objective = SearchObjective::ratio;

@@ -71,12 +71,16 @@ class SearchFinds : public testing::TestWithParam<std::string> {};
 TEST_P(SearchFinds, ExactReevaluationIsWhatOlcCheckReports) {
   const std::string label = GetParam();
   const auto file = scratch() / (stem(label) + ".json");
-  // A few seconds: long enough for hundreds of instances at 3 states, 2 actions, h = 2.
+  // 300 evaluations at 3 states, 2 actions, h = 2 (one to ten seconds; a minute
+  // under the sanitizers): a count, not a time, so that a slow machine
+  // searches as far as a fast one (the budget is only a backstop).
   // D* from every state for the results that fail otherwise (SearchCounterexamples below).
   const bool strong =
       label == "corollary:vb" || label == "thm:suboptact" || label == "thm:suboptdqc" || label == "thm:compare";
   const auto search = run(OLC_SEARCH_BINARY,
-                          label + " --states 3 --actions 2 --h 2 --budget 4 --restarts 2 --seed 7 --quiet --json -o " +
+                          label +
+                              " --states 3 --actions 2 --h 2 --budget 600 --max-evaluations 300 --restarts 2 --seed 7 "
+                              "--quiet --json -o " +
                               file.string() + (strong ? " --star-everywhere" : ""),
                           stem(label) + "_search");
   ASSERT_TRUE(search.exit_code == 0 || search.exit_code == 3) << search.err;
@@ -153,6 +157,31 @@ TEST(SearchCli, BadOptionsAreOneLineAndExitTwo) {
   expect_refused("thm:bcvbias --objective max", "'max' is not one of");
   expect_refused("thm:compare --h 1", "n = h > 1");
   expect_refused("thm:bcvbias --restarts abc", "--restarts");
+  expect_refused("thm:bcvbias --max-evaluations -1", "--max-evaluations");
+  expect_refused("thm:bcvbias --seed -1", "--seed");
+}
+
+// Under --max-evaluations alone a seed follows one path: two runs write the
+// same instance and count the same evaluations, whatever the machine's load
+// (and a different seed, on this family, another instance).
+TEST(SearchCli, EvaluationCapMakesTheSearchReproducible) {
+  const auto dir = scratch();
+  auto search = [&](const std::string& seed, const std::string& tag) {
+    const auto file = dir / (tag + ".json");
+    const auto r = run(OLC_SEARCH_BINARY,
+                       "thm:ddyn-con --budget 600 --max-evaluations 120 --restarts 2 --seed " + seed +
+                           " --quiet --json -o " + file.string(),
+                       tag);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const json summary = json::parse(r.out);
+    EXPECT_EQ(summary["evaluations"].get<long long>(), 120);
+    EXPECT_EQ(summary["max_evaluations"].get<long long>(), 120);
+    return slurp(file);
+  };
+  const std::string first = search("11", "cap_a"), second = search("11", "cap_b"), other = search("12", "cap_c");
+  EXPECT_FALSE(first.empty());
+  EXPECT_EQ(first, second);
+  EXPECT_NE(first, other);
 }
 
 // The trace holds the best double objective over time: non-decreasing.
