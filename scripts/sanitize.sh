@@ -27,11 +27,12 @@ cmake --build "$dir" -j "$jobs"
 # halt_on_error); leaks are reported at exit.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir "$dir" --output-on-failure -j "$jobs" -LE 'fuzz|python' "$@"
-# The Python module runs inside /usr/bin/python3, which is not instrumented:
-# the shared sanitizer runtime is preloaded, and
-# leaks are not checked (the interpreter keeps its objects at exit).
-if [ -d "$dir/python" ]; then
-  LD_PRELOAD="$runtime" ASAN_OPTIONS=abort_on_error=1:detect_leaks=0 \
-    ctest --test-dir "$dir" --output-on-failure -L python "$@"
-fi
+status=0
+ctest --test-dir "$dir" --output-on-failure -j "$jobs" -LE 'fuzz|python|install' "$@" || status=$?
+# The Python module runs inside /usr/bin/python3, which is not instrumented
+# (the Python suite, and the install test, which imports the installed
+# module): the shared sanitizer runtime is preloaded, and leaks are not
+# checked (the interpreter keeps its objects at exit).
+LD_PRELOAD="$runtime" ASAN_OPTIONS=abort_on_error=1:detect_leaks=0 \
+  ctest --test-dir "$dir" --output-on-failure -L 'python|install' "$@" || status=$?
+exit $status

@@ -48,7 +48,8 @@ foreach(file ${package_files})
 endforeach()
 
 step("configure the consumer" ${CMAKE_COMMAND} -S ${OLC_SOURCE_DIR}/tests/consumer -B ${build} -G ${GENERATOR}
-     -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+     -DCMAKE_CXX_COMPILER=${CXX_COMPILER} "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"
+     "-DCMAKE_EXE_LINKER_FLAGS=${EXE_LINKER_FLAGS}" -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
 file(STRINGS ${build}/CMakeCache.txt olc_dir REGEX "^olc_DIR:")
 string(REGEX REPLACE "^olc_DIR:[A-Z]*=" "" olc_dir "${olc_dir}")
 string(FIND "${olc_dir}" "${prefix}/" at)
