@@ -27,10 +27,13 @@ TEST(OlcSweepLimits, ChunkLimitRowIsALimit) {
   const auto dir = std::filesystem::temp_directory_path() / ("olc_sweep_limits_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto csv = dir / "rows.csv", err = dir / "err";
-  const std::string command =
-      std::string(OLC_SWEEP_BINARY) +
-      " -q thm:suboptact --random 1 --seed 201 --horizons 22:22 --states 2:2 --actions 2:2 -o " + csv.string() +
-      " 2> " + err.string();
+  // Built by appending: GCC 12 warns falsely (-Warray-bounds) on a chain of
+  // + over temporaries here.
+  std::string command = OLC_SWEEP_BINARY;
+  command += " -q thm:suboptact --random 1 --seed 201 --horizons 22:22 --states 2:2 --actions 2:2 -o ";
+  command += csv.string();
+  command += " 2> ";
+  command += err.string();
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status)) << command;
   EXPECT_EQ(WEXITSTATUS(status), 2);

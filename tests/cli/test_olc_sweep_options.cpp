@@ -34,8 +34,18 @@ std::filesystem::path scratch() {
 // `redirect` replaces the capture of standard output (e.g. "> /dev/full").
 Run run_sweep(const std::string& args, const std::string& redirect = "") {
   const auto dir = scratch();
-  std::string command = std::string(OLC_SWEEP_BINARY) + " -q " + args + " " +
-                        (redirect.empty() ? "> " + (dir / "out").string() : redirect) + " 2> " + (dir / "err").string();
+  // Built by appending: GCC 12 warns falsely (-Warray-bounds) on a chain of
+  // + over temporaries here.
+  std::string command = OLC_SWEEP_BINARY;
+  command += " -q ";
+  command += args;
+  command += " ";
+  if (redirect.empty())
+    command += "> ", command += (dir / "out").string();
+  else
+    command += redirect;
+  command += " 2> ";
+  command += (dir / "err").string();
   std::filesystem::remove(dir / "out");
   auto start = std::chrono::steady_clock::now();
   int status = std::system(command.c_str());
