@@ -95,11 +95,10 @@ set_target_properties(olc_mdp olc_solvers olc_properties olc_importers olc_check
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Precompiled headers: every translation unit includes Boost.Multiprecision
-# (mdp/scalar.hpp) and most nlohmann-json, about 5 s of parsing each on the
-# 2-core reference machine, more than half of a kernel object's compile time
-# (docs/performance.md). One header set is compiled once and shared by the
-# kernel libraries, which have the same flags; OFF for compilers or tools
-# that reject it.
+# (mdp/scalar.hpp, about 5 s alone on the 2-core reference machine) and most
+# nlohmann-json; compiled once they save 1 to 3 s of CPU per translation unit
+# (docs/performance.md). One header set is shared by the kernel libraries,
+# which have the same flags; OFF for compilers or tools that reject it.
 option(OLC_PRECOMPILED_HEADERS "Compile the third-party headers once per flag set" ON)
 set(OLC_PRECOMPILED_HEADER_LIST [["mdp/scalar.hpp"]] <nlohmann/json.hpp> <map> <optional> <string> <vector>)
 if(OLC_PRECOMPILED_HEADERS)
