@@ -20,7 +20,6 @@ include(GNUInstallDirs)
 # installed package (directory-scoped, not a usage requirement of olc::kernel).
 add_compile_options(-Wall -Wextra)
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -51,8 +50,7 @@ target_link_libraries(olc_mdp PUBLIC Boost::headers nlohmann_json::nlohmann_json
 
 add_library(olc_solvers solvers/semi_mdp.cpp solvers/optimal.cpp solvers/chunk_choice.cpp solvers/executed_value.cpp
                         solvers/chunk_values.cpp solvers/algorithms.cpp)
-# Eigen (dense LU over the exact scalars) is used inside solvers/semi_mdp.cpp only.
-target_link_libraries(olc_solvers PUBLIC olc_mdp PRIVATE Eigen3::Eigen)
+target_link_libraries(olc_solvers PUBLIC olc_mdp)
 
 add_library(olc_properties
   properties/olc.cpp properties/variability.cpp properties/data_star.cpp properties/data_dynamics.cpp

@@ -23,6 +23,7 @@
 #include "mdp/text.hpp"
 #include "olc/version.hpp"
 #include "properties/analysis.hpp"
+#include "solvers/semi_mdp.hpp"
 
 namespace {
 
@@ -37,6 +38,7 @@ struct Options {
   int digits = 50;
   std::uint64_t max_chunks = Limits{}.max_chunks;
   unsigned threads = 0;
+  std::uint64_t max_solve_mib = default_linear_solve_memory >> 20;
   bool json_output = false;
   bool chunks = true;
   bool exact_recheck = true;
@@ -139,6 +141,11 @@ int main(int argc, char** argv) {
                  "worker threads for the per-start-state stages (0: one per core; mpfr always runs on one)")
       ->check(CLI::Range(0u, 1024u))
       ->capture_default_str();
+  app.add_option("--max-solve-memory", options.max_solve_mib,
+                 "most memory, in MiB, one exact or MPFR linear solve may hold (the elimination of one strongly "
+                 "connected component of a policy's states); past it olc_check stops (exit 2)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40))
+      ->capture_default_str();
   app.add_flag(
       "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
       "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
@@ -200,6 +207,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     set_worker_threads(options.threads);
+    set_linear_solve_memory(options.max_solve_mib << 20);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : exit_bad_input;
@@ -264,6 +272,10 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   } catch (const ChunkLimitError& e) {
     std::cerr << "olc_check: " << options.file << ": " << e.what() << chunk_limit_advice(e, "--max-chunks") << "\n";
+    return exit_bad_input;
+  } catch (const LinearSolveLimitError& e) {
+    std::cerr << "olc_check: " << options.file << ": " << e.what()
+              << "; raise --max-solve-memory, or use --scalar double (value iteration, no linear solve)\n";
     return exit_bad_input;
   } catch (const std::bad_alloc&) {
     std::cerr << "olc_check: " << options.file << ": out of memory; try a smaller --max-chunks, --no-chunks or "

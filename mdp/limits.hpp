@@ -36,6 +36,14 @@ inline constexpr double value_iteration_target = 1e-11;
 // The largest --max-chunks the tools accept (past it, lower h instead).
 constexpr std::uint64_t max_chunks_flag = std::uint64_t{1} << 62;
 
+// Memory one exact or MPFR linear solve may hold (the elimination of one
+// strongly connected component, solvers/semi_mdp.cpp), in bytes: past it the
+// solve stops with LinearSolveLimitError. Set once by a tool
+// (--max-solve-memory) before any work starts.
+inline constexpr std::uint64_t default_linear_solve_memory = std::uint64_t{2} << 30;
+void set_linear_solve_memory(std::uint64_t bytes);
+std::uint64_t linear_solve_memory();
+
 // Worker threads of parallel_map (mdp/parallel.hpp): 0 means the machine's
 // cores. Set once by a tool (--threads) before any work starts.
 void set_worker_threads(unsigned threads);

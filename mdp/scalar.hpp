@@ -15,13 +15,14 @@
 #pragma GCC diagnostic pop
 #endif
 #include <cmath>
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 namespace olc {
 
-// Expression templates off: generic code (and Eigen) may then use `auto`.
+// Expression templates off: generic code may then use `auto`.
 using Rational = boost::multiprecision::number<boost::multiprecision::gmp_rational, boost::multiprecision::et_off>;
 using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<0>, boost::multiprecision::et_off>;
 
@@ -65,6 +66,11 @@ struct ScalarTraits<Rational> {
   static Rational unit_roundoff() { return Rational(0); }
   // The smallest difference the solvers count as an improvement or a tie-breaker.
   static Rational improvement_tolerance() { return Rational(0); }
+  // Bytes a value holds on the heap beyond sizeof (a linear solve's memory limit).
+  static std::size_t heap_bytes(const Rational& x) {
+    const auto* q = x.backend().data();
+    return (mpz_size(mpq_numref(q)) + mpz_size(mpq_denref(q))) * sizeof(mp_limb_t);
+  }
 };
 
 template <>
@@ -81,6 +87,7 @@ struct ScalarTraits<Mpfr> {
   static Mpfr improvement_tolerance() {  // a few hundred ulps of the precision
     return boost::multiprecision::pow(Mpfr(10), -static_cast<int>(Mpfr::default_precision()) + 10);
   }
+  static std::size_t heap_bytes(const Mpfr& x) { return mpfr_custom_get_size(mpfr_get_prec(x.backend().data())); }
 };
 
 template <>
@@ -91,6 +98,7 @@ struct ScalarTraits<double> {
   static constexpr bool iterative_solves = true;  // value iteration: a dense solve would not scale
   static double unit_roundoff() { return std::ldexp(1.0, -53); }
   static double improvement_tolerance() { return 1e-12; }
+  static std::size_t heap_bytes(double) { return 0; }
 };
 
 template <class S>

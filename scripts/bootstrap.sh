@@ -27,7 +27,7 @@ case "$mode" in
     exit 2
     ;;
 esac
-packages=(g++ cmake make ninja-build libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev
+packages=(g++ cmake make ninja-build libboost-dev libgmp-dev libmpfr-dev libcli11-dev nlohmann-json3-dev
           gnuplot-nox)
 [ "$mode" = tests ] && packages+=(libgtest-dev python3-jsonschema pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()

@@ -2,12 +2,12 @@
 // instantiations at the end; the header declares them extern).
 #include "solvers/semi_mdp.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
-#include <boost/multiprecision/eigen.hpp>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
+#include <queue>
 
 #include "mdp/representable.hpp"
 
@@ -15,39 +15,98 @@ namespace olc {
 
 namespace {
 
-// The whole system (I - d P) V = r in one dense LU: the floating modes, whose
-// last bits depend on the order of operations.
-template <class S>
-std::vector<S> evaluate_choice_dense(const SemiMdp<S>& model, const std::vector<int>& choice) {
-  const int n = model.size();
-  using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
-  using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
-  Matrix system = Matrix::Identity(n, n);
-  Vector rhs = Vector::Zero(n);
-  for (int s = 0; s < n; ++s) {
-    if (model.options[static_cast<std::size_t>(s)].empty()) continue;
-    const auto& o =
-        model.options[static_cast<std::size_t>(s)][static_cast<std::size_t>(choice[static_cast<std::size_t>(s)])];
-    rhs(s) = o.reward;
-    for (const auto& [t, p] : o.next) system(s, t) -= o.discount * p;
-  }
-  Vector solution = system.partialPivLu().solve(rhs);
-  std::vector<S> value(static_cast<std::size_t>(n));
-  for (int s = 0; s < n; ++s) value[static_cast<std::size_t>(s)] = solution(s);
-  return value;
-}
-
 template <class S>
 const Option<S>* chosen_option(const SemiMdp<S>& model, const std::vector<int>& choice, int s) {
   const auto& options = model.options[static_cast<std::size_t>(s)];
   return options.empty() ? nullptr : &options[static_cast<std::size_t>(choice[static_cast<std::size_t>(s)])];
 }
 
+template <class S>
+struct Entry {
+  int column;
+  S value;
+};
+
+// Solves A x = b for A = I - d P restricted to one component, given by rows
+// (sorted by column). With every discount below 1, A is strictly diagonally
+// dominant by rows, and so is every Schur complement: Gaussian elimination
+// needs no pivoting (every pivot is nonzero; in floating point the growth
+// factor is at most 2). So the rows keep their sparsity (a cycle fills one
+// column, not a dense matrix), and the elimination can count its rows for
+// progress and the time limit, and stop at the memory limit, which a
+// library's dense LU cannot. Row by row: row i is reduced by the finished
+// rows of U in increasing column order, in a dense work row.
+template <class S>
+std::vector<S> solve_dominant_system(std::vector<std::vector<Entry<S>>> rows, std::vector<S> rhs) {
+  const int k = static_cast<int>(rows.size());
+  const std::uint64_t memory_limit = linear_solve_memory();
+  std::uint64_t memory = 0;
+  std::vector<std::vector<Entry<S>>> upper(static_cast<std::size_t>(k));
+  std::vector<S> work(static_cast<std::size_t>(k), S(0));
+  std::vector<char> present(static_cast<std::size_t>(k), 0);
+  std::vector<int> pattern;
+  std::priority_queue<int, std::vector<int>, std::greater<int>> to_eliminate;
+  for (int i = 0; i < k; ++i) {
+    auto touch = [&](int column) {
+      if (present[static_cast<std::size_t>(column)]) return;
+      present[static_cast<std::size_t>(column)] = 1;
+      pattern.push_back(column);
+      if (column < i) to_eliminate.push(column);
+    };
+    for (auto& e : rows[static_cast<std::size_t>(i)]) {
+      touch(e.column);
+      work[static_cast<std::size_t>(e.column)] = std::move(e.value);
+    }
+    rows[static_cast<std::size_t>(i)].clear(), rows[static_cast<std::size_t>(i)].shrink_to_fit();
+    touch(i);  // the diagonal, even if it cancelled
+    while (!to_eliminate.empty()) {
+      const int c = to_eliminate.top();
+      to_eliminate.pop();
+      S& entry = work[static_cast<std::size_t>(c)];
+      if (entry == S(0)) continue;
+      const auto& pivot_row = upper[static_cast<std::size_t>(c)];
+      const S factor = entry / pivot_row.front().value;
+      for (std::size_t j = 1; j < pivot_row.size(); ++j) {
+        touch(pivot_row[j].column);
+        work[static_cast<std::size_t>(pivot_row[j].column)] -= factor * pivot_row[j].value;
+      }
+      rhs[static_cast<std::size_t>(i)] -= factor * rhs[static_cast<std::size_t>(c)];
+      entry = S(0);
+    }
+    std::sort(pattern.begin(), pattern.end());
+    auto& row = upper[static_cast<std::size_t>(i)];
+    for (const int column : pattern) {
+      S& value = work[static_cast<std::size_t>(column)];
+      if (column >= i && (column == i || value != S(0))) {
+        memory += sizeof(Entry<S>) + ScalarTraits<S>::heap_bytes(value);
+        row.push_back({column, std::move(value)});
+      }
+      value = S(0);
+      present[static_cast<std::size_t>(column)] = 0;
+    }
+    pattern.clear();
+    if (row.front().value == S(0))
+      throw std::runtime_error(
+          "policy evaluation: a singular system (states that return to each other with "
+          "probability 1 at discount 1)");
+    if (memory > memory_limit) throw LinearSolveLimitError(k, i + 1, memory_limit);
+    run_control().tick();  // progress and the time limit: one row eliminated
+  }
+  std::vector<S> x(static_cast<std::size_t>(k), S(0));
+  for (int i = k - 1; i >= 0; --i) {
+    const auto& row = upper[static_cast<std::size_t>(i)];
+    S sum = std::move(rhs[static_cast<std::size_t>(i)]);
+    for (std::size_t j = 1; j < row.size(); ++j) sum -= row[j].value * x[static_cast<std::size_t>(row[j].column)];
+    x[static_cast<std::size_t>(i)] = sum / row.front().value;
+  }
+  return x;
+}
+
 // One component, every component it reaches already in `value`: their terms
 // move to the right-hand side. `position` maps a state to its index in the
 // component (-1 outside it) and is restored on return.
 template <class S>
-void solve_component(const SemiMdp<S>& model, const std::vector<int>& choice, const std::vector<int>& component,
+void solve_component(const SemiMdp<S>& model, const std::vector<int>& choice, std::vector<int> component,
                      std::vector<int>& position, std::vector<S>& value) {
   if (component.size() == 1) {
     // V_s = (r + d sum_{t != s} p_t V_t) / (1 - d p_ss)
@@ -70,28 +129,44 @@ void solve_component(const SemiMdp<S>& model, const std::vector<int>& choice, co
     value[static_cast<std::size_t>(s)] = (o->reward + o->discount * onward) / denominator;
     return;
   }
+  // The states in their own order: a chain or a cycle numbered along itself
+  // then eliminates with no fill beyond one column.
+  std::sort(component.begin(), component.end());
   const int k = static_cast<int>(component.size());
   for (int i = 0; i < k; ++i) position[static_cast<std::size_t>(component[static_cast<std::size_t>(i)])] = i;
-  using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
-  using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
-  Matrix system = Matrix::Identity(k, k);
-  Vector rhs = Vector::Zero(k);
+  std::vector<std::vector<Entry<S>>> rows(static_cast<std::size_t>(k));
+  std::vector<S> rhs(static_cast<std::size_t>(k), S(0));
   for (int i = 0; i < k; ++i) {
+    auto& row = rows[static_cast<std::size_t>(i)];
+    row.push_back({i, S(1)});
     const Option<S>* o = chosen_option(model, choice, component[static_cast<std::size_t>(i)]);
     if (!o) continue;  // never: a state without options has no arcs, a component of its own
     S onward(0);
     for (const auto& [t, p] : o->next) {
       const int j = position[static_cast<std::size_t>(t)];
       if (j >= 0)
-        system(i, j) -= o->discount * p;
+        row.push_back({j, -(o->discount * p)});
       else
         onward += p * value[static_cast<std::size_t>(t)];
     }
-    rhs(i) = o->reward + o->discount * onward;
+    rhs[static_cast<std::size_t>(i)] = o->reward + o->discount * onward;
+    // Sorted, one entry per column (a law lists each successor once, but the
+    // diagonal may also be a successor).
+    std::sort(row.begin(), row.end(), [](const Entry<S>& a, const Entry<S>& b) { return a.column < b.column; });
+    std::size_t kept = 0;
+    for (std::size_t j = 0; j < row.size(); ++j) {
+      if (kept > 0 && row[kept - 1].column == row[j].column)
+        row[kept - 1].value += row[j].value;
+      else if (kept != j)
+        row[kept++] = std::move(row[j]);
+      else
+        ++kept;
+    }
+    row.resize(kept);
   }
-  Vector solution = system.partialPivLu().solve(rhs);
+  const std::vector<S> solution = solve_dominant_system(std::move(rows), std::move(rhs));
   for (int i = 0; i < k; ++i) {
-    value[static_cast<std::size_t>(component[static_cast<std::size_t>(i)])] = solution(i);
+    value[static_cast<std::size_t>(component[static_cast<std::size_t>(i)])] = solution[static_cast<std::size_t>(i)];
     position[static_cast<std::size_t>(component[static_cast<std::size_t>(i)])] = -1;
   }
 }
@@ -106,8 +181,8 @@ std::vector<S> evaluate_choice_by_components(const SemiMdp<S>& model, const std:
         if (p != S(0)) arcs[static_cast<std::size_t>(s)].push_back(t);
   std::vector<S> value(static_cast<std::size_t>(n), S(0));
   std::vector<int> position(static_cast<std::size_t>(n), -1);
-  for (const auto& component : detail::components_sinks_first(arcs)) {
-    solve_component(model, choice, component, position, value);
+  for (auto& component : detail::components_sinks_first(arcs)) {
+    solve_component(model, choice, std::move(component), position, value);
     run_control().tick();  // progress and the time limit: one component solved
   }
   return value;
@@ -117,10 +192,7 @@ std::vector<S> evaluate_choice_by_components(const SemiMdp<S>& model, const std:
 
 template <class S>
 std::vector<S> evaluate_choice(const SemiMdp<S>& model, const std::vector<int>& choice) {
-  if constexpr (is_exact<S>())
-    return evaluate_choice_by_components(model, choice);
-  else
-    return evaluate_choice_dense(model, choice);
+  return evaluate_choice_by_components(model, choice);
 }
 
 }  // namespace olc
@@ -417,14 +489,14 @@ SemiMdpSolution<S> solve_semi_mdp(const SemiMdp<S>& model, bool maximize) {
     if (const auto copy = double_copy(model)) {
       const auto guess = detail::value_iteration(*copy, maximize);
       solution = detail::policy_iteration(model, maximize, &guess.choice);
-      solution.method = "policy iteration, warm-started by value iteration in double, SCC-wise exact LU";
+      solution.method = "policy iteration, warm-started by value iteration in double, SCC-wise sparse elimination";
     } else {
       solution = detail::policy_iteration(model, maximize);
-      solution.method = "policy iteration from the first options, SCC-wise exact LU";
+      solution.method = "policy iteration from the first options, SCC-wise sparse elimination";
     }
   } else {
     solution = detail::policy_iteration(model, maximize);
-    solution.method = "policy iteration from the first options, dense LU in MPFR";
+    solution.method = "policy iteration from the first options, SCC-wise sparse elimination in MPFR";
   }
   if constexpr (!is_exact<S>())
     solution.error_bound = std::max(solution.error_bound, certified_error(model, solution.value, maximize));

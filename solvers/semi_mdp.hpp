@@ -2,13 +2,13 @@
 // options, each a (reward, discount, next-state law) triple. A primitive
 // action is an option with discount gamma; a chunk executed open-loop is one
 // with discount gamma^h. Rational: policy iteration warm-started by value
-// iteration in double, each policy evaluated component by component
-// (strongly connected components of the chosen options, solved sinks first),
-// exact comparisons. MPFR: policy iteration from the first options, dense LU
-// (Eigen over Boost.Multiprecision). double: value iteration with a certified
-// error bound.
+// iteration in double, exact comparisons. MPFR: policy iteration from the
+// first options. Both evaluate a policy component by component (strongly
+// connected components of the chosen options, solved sinks first), each by
+// sparse elimination. double: value iteration with a certified error bound.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -64,10 +64,22 @@ S option_value(const Option<S>& o, const std::vector<S>& value) {
   return o.reward + o.discount * v;
 }
 
-// Value of a fixed choice of option per state: solves (I - d P) V = r.
-// Rational: by strongly connected components of the graph of the chosen
-// options, sinks first; a single state in closed form, a larger component by
-// dense LU restricted to it. MPFR and double: one dense LU over all states.
+// A linear solve stopped at its memory limit (linear_solve_memory,
+// mdp/limits.hpp): the factor of a component of `states` states outgrew it
+// after `rows` rows.
+struct LinearSolveLimitError : std::runtime_error {
+  LinearSolveLimitError(int states, int rows, std::uint64_t limit)
+      : std::runtime_error("the linear solve over a strongly connected component of " + std::to_string(states) +
+                           " states needs more than " + std::to_string(limit >> 20) +
+                           " MiB (the limit, reached after " + std::to_string(rows) + " of its rows)") {}
+};
+
+// Value of a fixed choice of option per state: solves (I - d P) V = r by
+// strongly connected components of the graph of the chosen options, sinks
+// first; a single state in closed form, a larger component by sparse Gaussian
+// elimination restricted to it (no pivoting: the system is diagonally
+// dominant), which ticks run_control per row and throws LinearSolveLimitError
+// past linear_solve_memory().
 template <class S>
 std::vector<S> evaluate_choice(const SemiMdp<S>& model, const std::vector<int>& choice);
 

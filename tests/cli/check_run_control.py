@@ -5,6 +5,11 @@ timeout: an instance that takes far longer than a second (written here: a
 stochastic chain with chunk length 7 in exact arithmetic) with --timeout 1
 exits 2 within a few seconds, prints nothing on standard output and one line
 on standard error naming the stage that was running.
+big component: exact values of a random sparse MDP are one strongly
+connected component of 400 states, solved by one elimination that takes
+far longer than the test: --max-solve-memory 1 stops it at its memory limit,
+and --timeout 2 with --progress always shows its rows counted, then stops
+inside it (exit 2, one line, nothing on standard output).
 progress: with standard error on a terminal (a pty), olc_check draws the
 stages on it and clears the line; standard output is the report alone;
 --quiet and a non-terminal standard error draw nothing."""
@@ -15,6 +20,7 @@ import json
 import os
 import pathlib
 import pty
+import re
 import select
 import subprocess
 import sys
@@ -93,6 +99,58 @@ def check_sweep_timeout(olc_sweep, directory):
     return failures
 
 
+def one_component_instance(states=400, seed=3):
+    """4 actions, 3 successors each drawn from all states, with the data a
+    self-loop of state 0: under every policy, almost every state is in one
+    strongly connected component."""
+    import random
+    rng = random.Random(seed)
+    names = [str(s) for s in range(states)]
+    transitions, rewards = {}, {}
+    for s in range(states):
+        transitions[names[s]], rewards[names[s]] = {}, {}
+        for a in "abcd":
+            successors = rng.sample(range(states), 3)
+            if s == 0 and a == "a" and 0 not in successors:
+                successors[0] = 0  # the data's self-loop
+            transitions[names[s]][a] = {names[t]: p for t, p in zip(successors, ["1/3", "1/4", "5/12"])}
+            rewards[names[s]][a] = f"{rng.randint(0, 99)}/100"
+    return {"format": "olc-mdp/1", "gamma": "9/10", "h": 1, "states": names, "actions": list("abcd"),
+            "transitions": transitions, "rewards": rewards,
+            "data": {"segments": [{"states": ["0", "0"], "actions": ["a"]}]}}
+
+
+def check_big_component(olc_check, directory):
+    path = directory / "one_component.json"
+    path.write_text(json.dumps(one_component_instance()))
+    failures = []
+    began = time.monotonic()
+    run = subprocess.run([olc_check, "--max-solve-memory", "1", str(path)], capture_output=True, text=True)
+    elapsed = time.monotonic() - began
+    lines = run.stderr.splitlines()
+    if run.returncode != 2 or run.stdout or len(lines) != 1 or "strongly connected component of" not in lines[0] \
+            or "needs more than 1 MiB" not in lines[0] or "--max-solve-memory" not in lines[0]:
+        failures.append(f"big component: --max-solve-memory 1 gave exit {run.returncode}, "
+                        f"{len(run.stdout)} characters on standard output, standard error {run.stderr[:300]!r}")
+    if elapsed > 30:
+        failures.append(f"big component: the memory limit took {elapsed:.1f} s to stop the solve")
+    began = time.monotonic()
+    run = subprocess.run([olc_check, "--timeout", "2", "--progress", "always", str(path)], capture_output=True,
+                         text=True)
+    elapsed = time.monotonic() - began
+    counts = {int(m) for m in re.findall(r"olc_check: V\* (\d+)", run.stderr)}
+    last = [line for line in re.split(r"[\r\n]", run.stderr) if line.strip()][-1:]
+    if run.returncode != 2 or run.stdout or last != ["olc_check: " + str(path) +
+                                                     ": time limit reached while computing V* (--timeout 2 s)"]:
+        failures.append(f"big component: --timeout 2 gave exit {run.returncode}, {len(run.stdout)} characters on "
+                        f"standard output, last line {last!r}")
+    if len(counts) < 3:
+        failures.append(f"big component: V*'s progress showed {sorted(counts)}, not a count that grows")
+    if elapsed > 30:
+        failures.append(f"big component: --timeout 2 stopped after {elapsed:.1f} s")
+    return failures
+
+
 def run_on_pty(command):
     """Runs command with standard error on a pty; returns (exit, stdout, what the terminal got)."""
     master, slave = pty.openpty()
@@ -155,6 +213,7 @@ def main():
     with tempfile.TemporaryDirectory() as directory:
         failures = check_timeout(args.olc_check, pathlib.Path(directory))
         failures += check_sweep_timeout(args.olc_sweep, pathlib.Path(directory))
+        failures += check_big_component(args.olc_check, pathlib.Path(directory))
     failures += check_progress(args.olc_check, args.example)
     for line in failures:
         print(line)

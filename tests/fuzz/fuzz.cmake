@@ -12,7 +12,7 @@ if(OLC_FUZZ)
   add_executable(fuzz_reader fuzz/fuzz_reader.cpp ${PROJECT_SOURCE_DIR}/mdp/json_io.cpp
                              ${PROJECT_SOURCE_DIR}/mdp/scalar.cpp)
   target_include_directories(fuzz_reader PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(fuzz_reader PRIVATE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
+  target_link_libraries(fuzz_reader PRIVATE Boost::headers nlohmann_json::nlohmann_json
                                             ${MPFR_LIBRARY} ${GMP_LIBRARY})
   target_compile_options(fuzz_reader PRIVATE ${olc_fuzz_flags} -g)
   target_link_options(fuzz_reader PRIVATE ${olc_fuzz_flags})
@@ -40,7 +40,7 @@ if(OLC_FUZZ)
   # olc_check's analysis entry (check_analysis) too.
   add_executable(fuzz_pipeline fuzz/fuzz_pipeline.cpp ${olc_kernel_sources} ${PROJECT_SOURCE_DIR}/cli/check_report.cpp)
   target_include_directories(fuzz_pipeline PRIVATE ${PROJECT_SOURCE_DIR} ${OLC_GENERATED_INCLUDE_DIR})
-  target_link_libraries(fuzz_pipeline PRIVATE Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json olc::mpfr
+  target_link_libraries(fuzz_pipeline PRIVATE Boost::headers nlohmann_json::nlohmann_json olc::mpfr
                                               olc::gmp)
   # Optimised whatever the build type: the analysis at -O0 under ASan runs too few inputs a second.
   target_compile_options(fuzz_pipeline PRIVATE ${olc_fuzz_flags} -g -O1)

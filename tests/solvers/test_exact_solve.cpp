@@ -230,7 +230,8 @@ TEST(ExactSolve, OptimumSatisfiesBellmanExactlyWithFirstMaximiser) {
       expect_optimal(model, solution, maximize, where);
       // The values are those of the policy chosen, by the reference solve.
       EXPECT_EQ(solution.value, reference_evaluation(model, solution.choice)) << where;
-      EXPECT_EQ(solution.method, "policy iteration, warm-started by value iteration in double, SCC-wise exact LU");
+      EXPECT_EQ(solution.method,
+                "policy iteration, warm-started by value iteration in double, SCC-wise sparse elimination");
       for (std::size_t s = 0; s < model.options.size(); ++s)
         for (std::size_t o = 1; o < model.options[s].size(); ++o)
           ties += static_cast<int>(o) > solution.choice[s] &&
@@ -255,7 +256,7 @@ TEST(ExactSolve, WithoutDoubleWarmStart) {
     for (bool maximize : {true, false}) {
       const auto solution = solve_semi_mdp(model, maximize);
       expect_optimal(model, solution, maximize, "trial " + std::to_string(trial));
-      EXPECT_EQ(solution.method, "policy iteration from the first options, SCC-wise exact LU");
+      EXPECT_EQ(solution.method, "policy iteration from the first options, SCC-wise sparse elimination");
       in_scope += 1;
     }
   }
@@ -313,4 +314,109 @@ TEST(ExactSolve, EvaluationTicksPerComponentAndStopsAtTheDeadline) {
   }
   run_control().set_deadline(std::nullopt);
   run_control().set_sink({});
+}
+
+// MPFR (50 digits) and double evaluate by the same elimination without
+// pivoting. Against the exact values of the same models: the models have at
+// most 10 states, rewards |r| <= 10 and discounts >= 9/16, so values are
+// below 10 / (1 - 9/10) = 100, and rounding the model and the elimination
+// (growth factor <= 2 on a diagonally dominant system) moves them by at most
+// about n u 100 / (1 - d)^2 ~ 10 * 1e-16 * 100 * 100 = 1e-11 in double and
+// 1e-44 in MPFR: the tolerances 1e-9 and 1e-40 leave a factor 100 and 10^4.
+TEST(ExactSolve, FloatingEvaluationByTheSameEliminationIsAccurate) {
+  Mpfr::default_precision(50);
+  std::mt19937_64 rng(31);
+  int in_scope = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const auto model = random_model(all_shapes[trial % 5], rng).model;
+    std::vector<int> choice(model.options.size(), 0);
+    for (std::size_t s = 0; s < choice.size(); ++s)
+      if (!model.options[s].empty())
+        choice[s] = std::uniform_int_distribution<int>(0, static_cast<int>(model.options[s].size()) - 1)(rng);
+    SemiMdp<Mpfr> in_mpfr;
+    SemiMdp<double> in_double;
+    in_mpfr.options.resize(model.options.size());
+    in_double.options.resize(model.options.size());
+    for (std::size_t s = 0; s < model.options.size(); ++s)
+      for (const auto& o : model.options[s]) {
+        Option<Mpfr> m{from_rational<Mpfr>(o.reward), from_rational<Mpfr>(o.discount), {}};
+        Option<double> d{from_rational<double>(o.reward), from_rational<double>(o.discount), {}};
+        for (const auto& [t, p] : o.next) {
+          m.next.push_back({t, from_rational<Mpfr>(p)});
+          d.next.push_back({t, from_rational<double>(p)});
+        }
+        in_mpfr.options[s].push_back(std::move(m));
+        in_double.options[s].push_back(std::move(d));
+      }
+    const auto exact = reference_evaluation(model, choice);
+    const auto mpfr = evaluate_choice(in_mpfr, choice);
+    const auto dbl = evaluate_choice(in_double, choice);
+    for (std::size_t s = 0; s < exact.size(); ++s) {
+      EXPECT_LT(abs(mpfr[s] - from_rational<Mpfr>(exact[s])), Mpfr("1e-40")) << "trial " << trial << " state " << s;
+      EXPECT_NEAR(dbl[s], from_rational<double>(exact[s]), 1e-9) << "trial " << trial << " state " << s;
+    }
+    ++in_scope;
+  }
+  EXPECT_EQ(in_scope, 200);
+}
+
+// One component of 2000 states: a ring s -> s+1 with a jump to the last
+// state from everywhere. A dense LU would store 4 * 10^6 rationals; the
+// elimination in the states' order fills one column (the last row's). The
+// exact values satisfy V = r + d P V at every state, checked here. Measured
+// 0.23 s (Release, a loaded 2-core machine); the bound leaves room for a
+// sanitizer build.
+TEST(ExactSolve, RingOf2000StatesIsOneComponentSolvedSparsely) {
+  const int n = 2000;
+  SemiMdp<Rational> model;
+  model.options.resize(n);
+  for (int s = 0; s < n; ++s)
+    model.options[static_cast<std::size_t>(s)].push_back(
+        {Rational(s % 5, 3), Rational(9, 10), {{(s + 1) % n, Rational(2, 3)}, {n - 1, Rational(1, 3)}}});
+  for (int s = n - 1; s < n; ++s) model.options[static_cast<std::size_t>(s)][0].next = {{0, Rational(1)}};
+  std::vector<std::vector<int>> arcs(n);
+  for (int s = 0; s < n; ++s)
+    for (const auto& [t, p] : model.options[static_cast<std::size_t>(s)][0].next)
+      arcs[static_cast<std::size_t>(s)].push_back(t);
+  ASSERT_EQ(detail::components_sinks_first(arcs).size(), 1u);  // one strongly connected component
+  const std::vector<int> choice(n, 0);
+  const auto start = std::chrono::steady_clock::now();
+  const auto value = evaluate_choice(model, choice);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (int s = 0; s < n; ++s)
+    ASSERT_EQ(value[static_cast<std::size_t>(s)], backup(model.options[static_cast<std::size_t>(s)][0], value))
+        << "state " << s;
+  EXPECT_LT(seconds, 8.0);
+}
+
+// Every eliminated row ticks the run control (and each component once more),
+// so a long elimination inside one component shows progress and stops at
+// the deadline; past linear_solve_memory() it stops with LinearSolveLimitError.
+TEST(ExactSolve, EliminationTicksPerRowAndStopsAtItsMemoryLimit) {
+  const int n = 50;  // a ring: one component of 50 states
+  SemiMdp<Rational> model;
+  model.options.resize(n);
+  for (int s = 0; s < n; ++s)
+    model.options[static_cast<std::size_t>(s)].push_back(
+        {Rational(s, 7), Rational(9, 10), {{(s + 1) % n, Rational(1, 3)}, {(s + 7) % n, Rational(2, 3)}}});
+  const std::vector<int> choice(n, 0);
+  std::uint64_t done = 0;
+  RunControl::Sink sink;
+  sink.update = [&](const std::string&, std::uint64_t units, std::uint64_t) { done = units; };
+  sink.interval = RunControl::Clock::duration::zero();
+  run_control().set_sink(sink);
+  run_control().begin("an exact evaluation");
+  const auto value = evaluate_choice(model, choice);
+  EXPECT_EQ(done, static_cast<std::uint64_t>(n + 1));  // 50 rows, one component
+  run_control().set_sink({});
+  ASSERT_EQ(linear_solve_memory(), default_linear_solve_memory);
+  set_linear_solve_memory(4096);  // a few dozen rationals
+  try {
+    evaluate_choice(model, choice);
+    ADD_FAILURE() << "no LinearSolveLimitError at a 4096-byte limit";
+  } catch (const LinearSolveLimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("component of 50 states"), std::string::npos) << e.what();
+  }
+  set_linear_solve_memory(default_linear_solve_memory);
+  EXPECT_EQ(evaluate_choice(model, choice), value);
 }
