@@ -38,8 +38,15 @@ import time
 ACTIONS = ["a", "b", "c", "d"]
 
 
-def generate(path, num_states, gamma, seed):
-    """Writes one instance; returns the number of transitions."""
+def generate(path, num_states, gamma, seed, h=1, n=None, data_actions=0):
+    """Writes one instance; returns the number of transitions.
+
+    The defaults are peer.py's instance: h = 1 and one data segment on the
+    self-loop of state 0. data_actions = k > 0 replaces the data by one
+    stationary policy at every state (k random actions, two-decimal
+    probabilities) started uniformly from every state: closed under any h, and
+    every state has chunks for the chunk stages to work on. n is written only
+    when given (the format's default is h). The MDP is the same either way."""
     rng = random.Random(seed)
     transitions = {}
     rewards = {}
@@ -59,15 +66,25 @@ def generate(path, num_states, gamma, seed):
             count += len(successors)
         transitions[str(s)] = row
         rewards[str(s)] = rrow
+    data = {"segments": [{"states": ["0", "0"], "actions": ["a"]}]}
+    if data_actions > 0:
+        policy = {}
+        for s in range(num_states):
+            chosen = rng.sample(ACTIONS, data_actions)
+            cuts = sorted(rng.sample(range(1, 100), data_actions - 1))
+            policy[str(s)] = {action: (hi - lo) / 100 for action, lo, hi in zip(chosen, [0] + cuts, cuts + [100])}
+        start = {str(s): f"1/{num_states}" for s in range(num_states)}
+        data = {"components": [{"weight": 1, "start": start, "policy": policy}]}
     instance = {
         "format": "olc-mdp/1",
         "gamma": gamma,
-        "h": 1,
+        "h": h,
+        **({"n": n} if n is not None else {}),
         "states": [str(s) for s in range(num_states)],
         "actions": ACTIONS,
         "transitions": transitions,
         "rewards": rewards,
-        "data": {"segments": [{"states": ["0", "0"], "actions": ["a"]}]},
+        "data": data,
     }
     with open(path, "w") as f:
         json.dump(instance, f, separators=(",", ":"))
