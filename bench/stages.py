@@ -181,7 +181,7 @@ def merged_order(runs):
 
 
 PROCESS_ROWS = [("whole process, wall", "wall", "{:.2f}"), ("whole process, CPU (user+sys)", "cpu", "{:.2f}"),
-                ("peak RSS, MB", "rss_mb", "{:.0f}")]
+                ("peak RSS, MB", "rss_mb", "{:.0f}"), ("supported (s_t, chunk) pairs", "pairs", "{}")]
 
 
 def table(title, header, columns, runs, resolution, growth):
@@ -197,6 +197,8 @@ def table(title, header, columns, runs, resolution, growth):
         print(f"| {name} | " + " | ".join(cells) + " | " + " | ".join(growth_cells(ts)) + " |")
     for label, key, form in PROCESS_ROWS:
         values = [r[key] for r in runs]
+        if None in values:
+            continue  # no supported pairs in the report (--no-chunks)
         print(f"| {label} | " + " | ".join(form.format(v) for v in values) + " | " +
               " | ".join(growth_cells(values)) + " |")
 
@@ -248,12 +250,16 @@ def main():
                         help="the olc_check binary (default: build/olc_check of this checkout)")
     parser.add_argument("--sizes", default="1000,3000,10000",
                         help="numbers of states of the states sweep, comma-separated (default 1000,3000,10000)")
-    parser.add_argument("--large", action="store_true", help="add 30000 and 100000 states to the states sweep")
+    parser.add_argument("--large", action="store_true",
+                        help="add 30000 and 100000 states to the states sweep (peak RSS grows about linearly from "
+                        "1.4 GB at 10^4 states, h = 3, --data-actions 2: 10^5 states needs more than 14 GB)")
     parser.add_argument("--h", type=int, default=3, help="chunk length h (= n) of the states sweep (default 3)")
     parser.add_argument("--h-values", default="1,2,3", help="values of h (= n) of the h sweep (default 1,2,3)")
-    parser.add_argument("--h4", action="store_true", help="add h = 4 to the h sweep")
+    parser.add_argument("--h4", action="store_true",
+                        help="add h = 4 to the h sweep (time and memory grow about 8 to 10 times per step in h)")
     parser.add_argument("--h-sizes", default="1000,10000",
-                        help="numbers of states of the h sweep, comma-separated (default 1000,10000)")
+                        help="numbers of states of the h sweep, comma-separated; '' for no h sweep "
+                        "(default 1000,10000)")
     parser.add_argument("--gamma", type=float, default=0.9, help="discount (default 0.9)")
     parser.add_argument("--data-actions", type=int, default=2,
                         help="actions of the data's policy at each state, 1 to 4 (default 2)")
@@ -270,7 +276,7 @@ def main():
     try:
         sizes = [int(x) for x in args.sizes.split(",")] + ([30000, 100000] if args.large else [])
         h_values = [int(x) for x in args.h_values.split(",")] + ([4] if args.h4 else [])
-        h_sizes = [int(x) for x in args.h_sizes.split(",")]
+        h_sizes = [int(x) for x in args.h_sizes.split(",")] if args.h_sizes else []
     except ValueError as e:
         fail(f"--sizes, --h-values and --h-sizes take comma-separated whole numbers ({e})")
     if min(sizes + h_sizes) < 1 or min(h_values + [args.h]) < 1:
