@@ -7,7 +7,7 @@ stationary policy at every state (--data-actions random actions per state,
 two-decimal probabilities) started uniformly from every state, so that every
 state has chunks for the chunk stages to work on, with n = h. Then runs
 
-  olc_check --scalar double --progress always FILE      (stdout to /dev/null)
+  olc_check --scalar double --progress always FILE   (stdout to a temporary file)
 
 and once per file of the states sweep with --no-chunks as well. What is
 measured, per run:
@@ -25,8 +25,16 @@ measured, per run:
            The stamps are late by the pipe's and the scheduler's latency, so a
            stage shorter than --resolution (default 0.01 s) is shown as
            "< res", and no growth exponent or factor is computed from it.
+           On instances of at most 200 states olc_check may analyse twice
+           (its exact re-check of rows undecided within rounding): the stages
+           then recur, their times are summed and the table says so.
   process  wall time (spawn to exit, the script's clock), CPU time (user +
-           sys of the child, from os.wait4) and peak RSS (ru_maxrss).
+           sys of the child, from os.wait4) and peak RSS (ru_maxrss); the
+           supported (s_t, chunk) pairs from the text report (standard output,
+           to a temporary file).
+  V* alone a whole olc_check --no-chunks process on peer.py's own instance of
+           the same MDP (same seed; one data segment, h = 1): reading the file,
+           V* and little else, the other yardstick for "whole analysis / V*".
 
 Tables (markdown): seconds per stage and size, the log-log slope in states
 between consecutive sizes and the least-squares slope over all sizes; seconds
@@ -40,6 +48,8 @@ column. One run per point unless --repeat (then the run with the least CPU).
       [--h-sizes 1000,10000] [--h 3] [--gamma 0.9] [--data-actions 2]
 """
 import argparse
+import contextlib
+import io
 import math
 import os
 import re
@@ -48,6 +58,7 @@ import sys
 import tempfile
 import time
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree for the import below
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from peer import generate  # noqa: E402  (one generator for both scripts)
 
@@ -75,13 +86,15 @@ def parse_draws(events, path):
                     fail(f"{path}: standard error before any progress line: {piece.strip()[:200]!r}")
                 continue
             current += piece
-    if current is not None:
+    if current:  # the clear ends with a "\r" followed by nothing
         draws.append((current_time, current))
     stages = []
     for stamp, line in draws:
+        if line == "":
+            fail(f"{path}: an empty progress line (a draw is text, the clear is blanks)")
         line = line.rstrip(" ")
         if line == "":
-            stages.append((stamp, None))  # the clear
+            stages.append((stamp, None))  # the clear: blanks over the last draw
             continue
         match = DRAW.fullmatch(line)
         if not match:
@@ -121,17 +134,19 @@ def run(olc_check, path, extra):
     draws = parse_draws(events, path)
     if not draws or draws[0][1] is None:
         fail(f"{path}: no progress line on standard error (is --progress always supported?)")
-    # The clear is "\r", blanks, "\r": one or two empty draws, after every stage.
+    # The clear ("\r", blanks, "\r") comes once, after every stage.
     cleared = next((i for i, d in enumerate(draws) if d[1] is None), None)
-    if cleared is None or any(d[1] is not None for d in draws[cleared:]):
+    if cleared is None or cleared != len(draws) - 1:
         fail(f"{path}: the progress line was not cleared at the end, after every stage")
     clear_time = draws[cleared][0]
     draws = draws[:cleared] + [(clear_time, "")]
     stages, order = {READING: draws[0][0] - start}, [READING]
     previous_time, previous = draws[0][0], draws[0][1]
+    analyses = 1  # the first stage again: a second analysis (the exact re-check), its stages summed in
     for stamp, name in draws[1:]:
         if name == previous:
             continue  # a redraw of the same stage (a progress update)
+        analyses += name == draws[0][1]
         if previous not in stages:
             order.append(previous)
         stages[previous] = stages.get(previous, 0.0) + stamp - previous_time
@@ -147,6 +162,7 @@ def run(olc_check, path, extra):
         "analysis": clear_time - draws[0][0],
         "violated": child.returncode == 3,
         "pairs": int(pairs.group(1)) if pairs else None,
+        "analyses": analyses,
     }
 
 
@@ -201,6 +217,11 @@ def table(title, header, columns, runs, resolution, growth):
             continue  # no supported pairs in the report (--no-chunks)
         print(f"| {label} | " + " | ".join(form.format(v) for v in values) + " | " +
               " | ".join(growth_cells(values)) + " |")
+    for c, r in zip(columns, runs):
+        if r["analyses"] > 1:
+            print(f"\n{header} {c}: {r['analyses']} analyses (olc_check's exact re-check of rows undecided within "
+                  "rounding, at most 200 states): their stage times are summed; --olc-args --no-exact-recheck "
+                  "leaves it out")
 
 
 def state_growth(sizes, resolution):
@@ -312,9 +333,6 @@ def main():
                   file=sys.stderr, flush=True)
         return results[key]
 
-    print(f"olc_check: {args.olc_check}; gamma {args.gamma}; data: a policy with {args.data_actions} action(s) "
-          f"per state from every state; n = h; --scalar double --progress always; times in seconds, wall "
-          f"(stages: from the progress lines' arrival); resolution {args.resolution:g} s", flush=True)
     v_star_alone = {}
 
     def measure_v_star_alone(n):
@@ -325,6 +343,17 @@ def main():
             v_star_alone[n] = best_run(args.olc_check, path, extra + ["--no-chunks"], args.repeat)
         return v_star_alone[n]
 
+    # The tables go to standard output only once every run has succeeded.
+    tables = io.StringIO()
+    with contextlib.redirect_stdout(tables):
+        report(args, sizes, h_values, h_sizes, measure, measure_v_star_alone, results)
+    sys.stdout.write(tables.getvalue())
+
+
+def report(args, sizes, h_values, h_sizes, measure, measure_v_star_alone, results):
+    print(f"olc_check: {args.olc_check}; gamma {args.gamma}; data: a policy with {args.data_actions} action(s) "
+          f"per state from every state; n = h; --scalar double --progress always; times in seconds, wall "
+          f"(stages: from the progress lines' arrival); resolution {args.resolution:g} s")
     by_size = [measure(n, args.h) for n in sizes]
     no_chunks = [measure(n, args.h, chunks=False) for n in sizes]
     print("\n| states | transitions | file MB | supported (s_t, chunk) pairs | olc s per 10^5 pairs "
