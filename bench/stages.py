@@ -277,7 +277,7 @@ def main():
     parser.add_argument("--h", type=int, default=3, help="chunk length h (= n) of the states sweep (default 3)")
     parser.add_argument("--h-values", default="1,2,3", help="values of h (= n) of the h sweep (default 1,2,3)")
     parser.add_argument("--h4", action="store_true",
-                        help="add h = 4 to the h sweep (time and memory grow about 8 to 10 times per step in h)")
+                        help="add h = 4 to the h sweep (time and memory grew about 9 to 12 times from h = 2 to 3)")
     parser.add_argument("--h-sizes", default="1000,10000",
                         help="numbers of states of the h sweep, comma-separated; '' for no h sweep "
                         "(default 1000,10000)")
