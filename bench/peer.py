@@ -127,6 +127,13 @@ def run_peer(path):
     print(f"peer read {read - start:.3f} s, solve {done - read:.3f} s, {vi.iter} iterations, V[0] {vi.V[0]:.12g}")
 
 
+def module_version(name):
+    """The version of a module as the peer's interpreter imports it."""
+    run = subprocess.run([sys.executable, "-c", f"import {name}; print({name}.__version__)"], capture_output=True,
+                         text=True)
+    return run.stdout.strip() or "(not importable)"
+
+
 def timed(command, env=None):
     """Runs command under /usr/bin/time -v: (wall s, peak RSS MB, stdout, stderr)."""
     result = subprocess.run(["/usr/bin/time", "-v"] + command, capture_output=True, text=True, env=env)
@@ -166,8 +173,11 @@ def main():
     os.makedirs(workdir, exist_ok=True)
     env = dict(os.environ, PYTHONPATH=os.path.join(os.path.abspath(args.peer), "src"))
     revision = subprocess.run(["git", "-C", args.peer, "rev-parse", "HEAD"], capture_output=True, text=True)
-    print(f"peer: pymdptoolbox at {args.peer} "
-          f"({revision.stdout.strip() or 'not a git work tree: its commit is not known here'})")
+    setup = os.path.join(args.peer, "setup.py")
+    declared = re.search(r'version="([^"]+)"', open(setup).read()) if os.path.exists(setup) else None
+    print(f"peer: pymdptoolbox {declared.group(1) if declared else '(no version in setup.py)'} at {args.peer} "
+          f"({revision.stdout.strip() or 'not a git work tree: its commit is not known here'}); "
+          f"numpy {module_version('numpy')}, scipy {module_version('scipy')}")
     print("olc: whole olc_check run; peer: whole process (reading the JSON in Python included) and its solve "
           "alone; x: olc / peer")
     print(f"{'states':>8} {'trans':>9} {'gamma':>5} | {'olc s':>7} {'olc MB':>7} {'B/tr':>5} | "

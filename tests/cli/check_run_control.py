@@ -7,7 +7,8 @@ exits 2 within a few seconds, prints nothing on standard output and one line
 on standard error naming the stage that was running.
 big component: exact values of a random sparse MDP are one strongly
 connected component of 400 states, solved by one elimination that takes
-far longer than the test: --max-solve-memory 1 stops it at its memory limit,
+far longer than the test: --max-solve-memory 1 stops it at its memory limit
+(exact and MPFR),
 and --timeout 2 with --progress always shows its rows counted, then stops
 inside it (exit 2, one line, nothing on standard output).
 progress: with standard error on a terminal (a pty), olc_check draws the
@@ -124,16 +125,18 @@ def check_big_component(olc_check, directory):
     path = directory / "one_component.json"
     path.write_text(json.dumps(one_component_instance()))
     failures = []
-    began = time.monotonic()
-    run = subprocess.run([olc_check, "--max-solve-memory", "1", str(path)], capture_output=True, text=True)
-    elapsed = time.monotonic() - began
-    lines = run.stderr.splitlines()
-    if run.returncode != 2 or run.stdout or len(lines) != 1 or "strongly connected component of" not in lines[0] \
-            or "needs more than 1 MiB" not in lines[0] or "--max-solve-memory" not in lines[0]:
-        failures.append(f"big component: --max-solve-memory 1 gave exit {run.returncode}, "
-                        f"{len(run.stdout)} characters on standard output, standard error {run.stderr[:300]!r}")
-    if elapsed > 30:
-        failures.append(f"big component: the memory limit took {elapsed:.1f} s to stop the solve")
+    for scalar in ("exact", "mpfr"):  # double iterates: no linear solve, no such limit
+        began = time.monotonic()
+        run = subprocess.run([olc_check, "--scalar", scalar, "--max-solve-memory", "1", str(path)],
+                             capture_output=True, text=True)
+        elapsed = time.monotonic() - began
+        lines = run.stderr.splitlines()
+        if run.returncode != 2 or run.stdout or len(lines) != 1 or "strongly connected component of" not in lines[0] \
+                or "needs more than 1 MiB" not in lines[0] or "--max-solve-memory" not in lines[0]:
+            failures.append(f"big component, {scalar}: --max-solve-memory 1 gave exit {run.returncode}, "
+                            f"{len(run.stdout)} characters on standard output, standard error {run.stderr[:300]!r}")
+        if elapsed > 30:
+            failures.append(f"big component, {scalar}: the memory limit took {elapsed:.1f} s to stop the solve")
     began = time.monotonic()
     run = subprocess.run([olc_check, "--timeout", "2", "--progress", "always", str(path)], capture_output=True,
                          text=True)
