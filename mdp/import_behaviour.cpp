@@ -98,8 +98,6 @@ json parse_file(const std::string& text, const std::string& file) {
   }
 }
 
-std::string key_text(const json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
-
 WrittenNumber number(const json& j, const std::string& where) {
   if (auto text = written_number_text(j))
     if (auto n = parse_written_number(*text)) return *n;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace olc {
@@ -151,5 +152,7 @@ int find_by_name_or_index(const std::vector<std::string>& names, const std::stri
   int i = std::stoi(key);
   return i < static_cast<int>(names.size()) ? i : -1;
 }
+
+std::string key_text(const nlohmann::json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
 
 }  // namespace olc

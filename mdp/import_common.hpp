@@ -2,6 +2,7 @@
 // rule that turns printed floats into exact probabilities, and text input.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <set>
 #include <string>
@@ -73,5 +74,9 @@ std::vector<std::string> ordered_names(const std::set<std::string>& names);
 // A state or action named by `key`: its name, else (when `key` is a whole
 // number) its index; -1 when neither.
 int find_by_name_or_index(const std::vector<std::string>& names, const std::string& key);
+
+// A JSON key or value as the text that names a state or action: a string as
+// it is, anything else (a number) as JSON writes it.
+std::string key_text(const nlohmann::json& j);
 
 }  // namespace olc

@@ -17,8 +17,6 @@ struct Entry {
   bool terminated = false;
 };
 
-std::string key_text(const json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
-
 WrittenNumber number(const json& j, const std::string& where, const char* what) {
   if (auto text = written_number_text(j)) {
     if (auto n = parse_written_number(*text)) return *n;

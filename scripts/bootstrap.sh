@@ -3,10 +3,11 @@
 # and builds it in ./build. Run as root on Debian 12 (or with sudo available).
 #
 #   scripts/bootstrap.sh check   olc_check only: the quickest way to a first result
-#                                (BUILD_TESTING=OFF, no GoogleTest needed)
+#                                (BUILD_TESTING=OFF, no GoogleTest needed, OLC_UNITY_BUILD=ON)
 #   scripts/bootstrap.sh tools   every tool: olc_check, olc_sweep, olc_import, olc_search
-#                                (BUILD_TESTING=OFF)
-#   scripts/bootstrap.sh tests   everything, with the test suites (BUILD_TESTING=ON);
+#                                (BUILD_TESTING=OFF, OLC_UNITY_BUILD=ON)
+#   scripts/bootstrap.sh tests   everything, with the test suites (BUILD_TESTING=ON,
+#                                OLC_UNITY_BUILD=OFF: an edit recompiles one file);
 #                                the default when no mode is given
 #
 # All modes use the same build directory: switching reconfigures it and
@@ -19,9 +20,9 @@ cd "$(dirname "$0")/.."
 mode="${1:-tests}"
 targets=()
 case "$mode" in
-  check) testing=OFF targets=(--target olc_check) ;;
-  tools) testing=OFF ;;
-  tests) testing=ON ;;
+  check) testing=OFF unity=ON targets=(--target olc_check) ;;
+  tools) testing=OFF unity=ON ;;
+  tests) testing=ON unity=OFF ;;
   *)
     echo "usage: $0 [check|tools|tests]" >&2
     exit 2
@@ -42,5 +43,6 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 generator=()
 [ -f build/CMakeCache.txt ] || generator=(-G Ninja)
-cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING="$testing" >&2
+cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING="$testing" \
+  -DOLC_UNITY_BUILD="$unity" >&2
 cmake --build build "${targets[@]}" -j "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}" >&2
