@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <system_error>
 
 #include "cli/algorithms_report.hpp"
 #include "cli/check_report.hpp"
@@ -39,6 +40,7 @@ struct Options {
   std::uint64_t max_chunks = Limits{}.max_chunks;
   unsigned threads = 0;
   std::uint64_t max_solve_mib = default_linear_solve_memory >> 20;
+  std::uint64_t max_memory_mib = default_process_memory >> 20;
   bool json_output = false;
   bool chunks = true;
   bool exact_recheck = true;
@@ -146,6 +148,11 @@ int main(int argc, char** argv) {
                  "connected component of a policy's states); past it olc_check stops (exit 2)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40))
       ->capture_default_str();
+  app.add_option("--max-memory", options.max_memory_mib,
+                 "most memory, in MiB, the process may use (its address space); past it olc_check stops with \"out "
+                 "of memory\" and the stage (exit 2); 0: no limit")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 40))
+      ->capture_default_str();
   app.add_flag(
       "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
       "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
@@ -208,6 +215,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     set_worker_threads(options.threads);
     set_linear_solve_memory(options.max_solve_mib << 20);
+    limit_process_memory(options.max_memory_mib << 20);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : exit_bad_input;
@@ -277,8 +285,19 @@ int main(int argc, char** argv) {
     std::cerr << "olc_check: " << options.file << ": " << e.what()
               << "; raise --max-solve-memory, or use --scalar double (value iteration, no linear solve)\n";
     return exit_bad_input;
+  } catch (const std::system_error& e) {
+    // A thread that cannot start for want of memory (the --max-memory limit).
+    if (e.code() != std::errc::resource_unavailable_try_again) {
+      std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";
+      return exit_bad_input;
+    }
+    std::cerr << "olc_check: " << options.file << ": out of memory while computing " << run_control().stage()
+              << " (--max-memory " << options.max_memory_mib << " MiB: no memory for a worker thread); try "
+              << "--threads 1\n";
+    return exit_bad_input;
   } catch (const std::bad_alloc&) {
-    std::cerr << "olc_check: " << options.file << ": out of memory; try a smaller --max-chunks, --no-chunks or "
+    std::cerr << "olc_check: " << options.file << ": out of memory while computing " << run_control().stage()
+              << " (--max-memory " << options.max_memory_mib << " MiB); try a smaller --max-chunks, --no-chunks or "
               << "--scalar double\n";
     return exit_bad_input;
   } catch (const std::exception& e) {  // a limit or a non-convergence: one line, never a crash
