@@ -139,6 +139,20 @@ void expect_optimal(const SemiMdp<Rational>& model, const SemiMdpSolution<Ration
   }
 }
 
+// The units of work the run control counts while one evaluation runs, in a
+// stage of its own ("an exact evaluation", left current for the caller).
+std::uint64_t units_of_one_evaluation(const SemiMdp<Rational>& model, const std::vector<int>& choice) {
+  std::uint64_t done = 0;
+  RunControl::Sink sink;
+  sink.update = [&](const std::string&, std::uint64_t units, std::uint64_t) { done = units; };
+  sink.interval = RunControl::Clock::duration::zero();
+  run_control().set_sink(sink);
+  run_control().begin("an exact evaluation");
+  evaluate_choice(model, choice);
+  run_control().set_sink({});
+  return done;
+}
+
 }  // namespace
 
 TEST(ExactSolve, ComponentsAreMutualReachabilitySinksFirst) {
@@ -297,14 +311,7 @@ TEST(ExactSolve, EvaluationTicksPerComponentAndStopsAtTheDeadline) {
     model.options[static_cast<std::size_t>(s)].push_back(
         {Rational(1), Rational(1, 2), {{s + 1 < n ? s + 1 : s, Rational(1)}}});
   const std::vector<int> choice(n, 0);
-  std::uint64_t done = 0;
-  RunControl::Sink sink;
-  sink.update = [&](const std::string&, std::uint64_t units, std::uint64_t) { done = units; };
-  sink.interval = RunControl::Clock::duration::zero();
-  run_control().set_sink(sink);
-  run_control().begin("an exact evaluation");
-  evaluate_choice(model, choice);
-  EXPECT_EQ(done, static_cast<std::uint64_t>(n));
+  EXPECT_EQ(units_of_one_evaluation(model, choice), static_cast<std::uint64_t>(n));
   run_control().set_deadline(RunControl::Clock::now() - std::chrono::seconds(1));
   try {
     evaluate_choice(model, choice);
@@ -313,7 +320,6 @@ TEST(ExactSolve, EvaluationTicksPerComponentAndStopsAtTheDeadline) {
     EXPECT_EQ(e.stage, "an exact evaluation");
   }
   run_control().set_deadline(std::nullopt);
-  run_control().set_sink({});
 }
 
 // MPFR (50 digits) and double evaluate by the same elimination without
@@ -400,15 +406,8 @@ TEST(ExactSolve, EliminationTicksPerRowAndStopsAtItsMemoryLimit) {
     model.options[static_cast<std::size_t>(s)].push_back(
         {Rational(s, 7), Rational(9, 10), {{(s + 1) % n, Rational(1, 3)}, {(s + 7) % n, Rational(2, 3)}}});
   const std::vector<int> choice(n, 0);
-  std::uint64_t done = 0;
-  RunControl::Sink sink;
-  sink.update = [&](const std::string&, std::uint64_t units, std::uint64_t) { done = units; };
-  sink.interval = RunControl::Clock::duration::zero();
-  run_control().set_sink(sink);
-  run_control().begin("an exact evaluation");
+  EXPECT_EQ(units_of_one_evaluation(model, choice), static_cast<std::uint64_t>(n + 1));  // 50 rows, one component
   const auto value = evaluate_choice(model, choice);
-  EXPECT_EQ(done, static_cast<std::uint64_t>(n + 1));  // 50 rows, one component
-  run_control().set_sink({});
   ASSERT_EQ(linear_solve_memory(), default_linear_solve_memory);
   set_linear_solve_memory(4096);  // a few dozen rationals
   try {
