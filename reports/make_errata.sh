@@ -50,10 +50,17 @@ for name in "${order[@]}"; do
   echo
   sed 's/^# /## /; s/^## \(.\)/### \1/; t; s/^### /#### /' "$name.md" | sed '1s/^### /## /'
 done
-# Entries not in the order above are still included, last.
+# Entries not in the order above are still included, last. (No pipe into
+# grep -q here: under pipefail, printf killed by SIGPIPE when grep stops at
+# its match would fail the test and append an ordered entry twice.)
+in_order() {
+  local ordered
+  for ordered in "${order[@]}"; do [ "$ordered" = "$1" ] && return 0; done
+  return 1
+}
 for file in *.md; do
   name=${file%.md}
-  printf '%s\n' "${order[@]}" | grep -qx "$name" && continue
+  in_order "$name" && continue
   echo
   sed 's/^# /## /' "$file"
 done
