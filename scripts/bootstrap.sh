@@ -33,7 +33,9 @@ packages=(g++ cmake make ninja-build libboost-dev libgmp-dev libmpfr-dev libcli1
 [ "$mode" = tests ] && packages+=(libgtest-dev python3-jsonschema pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  # No pipe into grep -q: under pipefail a SIGPIPE would count the package missing.
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == *"install ok installed"* ]] || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "bootstrap: installing ${missing[*]}" >&2
