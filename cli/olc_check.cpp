@@ -211,11 +211,12 @@ int main(int argc, char** argv) {
   limit("--max-transitions", limits.max_transitions, "most next-state entries in \"transitions\"");
   limit("--max-data-entries", limits.max_data_entries,
         "most policy-table and segment entries (episodes after their windows)");
+  bool memory_limited = false;  // --max-memory in force (not 0, not under ASan)
   try {
     app.parse(argc, argv);
     set_worker_threads(options.threads);
     set_linear_solve_memory(options.max_solve_mib << 20);
-    limit_process_memory(options.max_memory_mib << 20);
+    memory_limited = limit_process_memory(options.max_memory_mib << 20);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : exit_bad_input;
@@ -292,13 +293,13 @@ int main(int argc, char** argv) {
       return exit_bad_input;
     }
     std::cerr << "olc_check: " << options.file << ": out of memory while computing " << run_control().stage()
-              << " (--max-memory " << options.max_memory_mib << " MiB: no memory for a worker thread); try "
-              << "--threads 1\n";
+              << (memory_limited ? " (--max-memory " + std::to_string(options.max_memory_mib) + " MiB)" : "")
+              << ": no memory for a worker thread; try --threads 1\n";
     return exit_bad_input;
   } catch (const std::bad_alloc&) {
     std::cerr << "olc_check: " << options.file << ": out of memory while computing " << run_control().stage()
-              << " (--max-memory " << options.max_memory_mib << " MiB); try a smaller --max-chunks, --no-chunks or "
-              << "--scalar double\n";
+              << (memory_limited ? " (--max-memory " + std::to_string(options.max_memory_mib) + " MiB)" : "")
+              << "; try a smaller --max-chunks, --no-chunks or --scalar double\n";
     return exit_bad_input;
   } catch (const std::exception& e) {  // a limit or a non-convergence: one line, never a crash
     std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";
