@@ -40,7 +40,7 @@ add_custom_target(olc_layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CUR
                                           ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake
                   COMMENT "Checking that no include runs up the layers")
 add_library(olc_mdp ${OLC_GENERATED_INCLUDE_DIR}/olc/version.cpp mdp/limits.cpp mdp/scalar.cpp mdp/json_io.cpp mdp/distributions.cpp mdp/validate.cpp mdp/chunk_limit.cpp
-                    mdp/reachable.cpp mdp/out_of_memory.cpp)
+                    mdp/reachable.cpp)
 target_include_directories(olc_mdp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                           $<BUILD_INTERFACE:${OLC_GENERATED_INCLUDE_DIR}>
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/olc>)

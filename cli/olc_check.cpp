@@ -9,7 +9,6 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <system_error>
 
 #include "cli/algorithms_report.hpp"
 #include "cli/check_report.hpp"
@@ -40,7 +39,6 @@ struct Options {
   std::uint64_t max_chunks = Limits{}.max_chunks;
   unsigned threads = 0;
   std::uint64_t max_solve_mib = default_linear_solve_memory >> 20;
-  std::uint64_t max_memory_mib = default_process_memory >> 20;
   bool json_output = false;
   bool chunks = true;
   bool exact_recheck = true;
@@ -148,11 +146,6 @@ int main(int argc, char** argv) {
                  "connected component of a policy's states); past it olc_check stops (exit 2)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40))
       ->capture_default_str();
-  app.add_option("--max-memory", options.max_memory_mib,
-                 "most memory, in MiB, the process may use (its address space); past it olc_check stops with \"out "
-                 "of memory\" and the stage (exit 2); 0: no limit")
-      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 40))
-      ->capture_default_str();
   app.add_flag(
       "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
       "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
@@ -211,12 +204,10 @@ int main(int argc, char** argv) {
   limit("--max-transitions", limits.max_transitions, "most next-state entries in \"transitions\"");
   limit("--max-data-entries", limits.max_data_entries,
         "most policy-table and segment entries (episodes after their windows)");
-  bool memory_limited = false;  // --max-memory in force (not 0, not under ASan)
   try {
     app.parse(argc, argv);
     set_worker_threads(options.threads);
     set_linear_solve_memory(options.max_solve_mib << 20);
-    memory_limited = limit_process_memory(options.max_memory_mib << 20);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : exit_bad_input;
@@ -286,20 +277,9 @@ int main(int argc, char** argv) {
     std::cerr << "olc_check: " << options.file << ": " << e.what()
               << "; raise --max-solve-memory, or use --scalar double (value iteration, no linear solve)\n";
     return exit_bad_input;
-  } catch (const std::system_error& e) {
-    // A thread that cannot start for want of memory (the --max-memory limit).
-    if (e.code() != std::errc::resource_unavailable_try_again) {
-      std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";
-      return exit_bad_input;
-    }
-    std::cerr << "olc_check: " << options.file << ": out of memory while computing " << run_control().stage()
-              << (memory_limited ? " (--max-memory " + std::to_string(options.max_memory_mib) + " MiB)" : "")
-              << ": no memory for a worker thread; try --threads 1\n";
-    return exit_bad_input;
   } catch (const std::bad_alloc&) {
-    std::cerr << "olc_check: " << options.file << ": out of memory while computing " << run_control().stage()
-              << (memory_limited ? " (--max-memory " + std::to_string(options.max_memory_mib) + " MiB)" : "")
-              << "; try a smaller --max-chunks, --no-chunks or --scalar double\n";
+    std::cerr << "olc_check: " << options.file << ": out of memory; try a smaller --max-chunks, --no-chunks or "
+              << "--scalar double\n";
     return exit_bad_input;
   } catch (const std::exception& e) {  // a limit or a non-convergence: one line, never a crash
     std::cerr << "olc_check: " << options.file << ": " << e.what() << "\n";

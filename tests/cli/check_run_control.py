@@ -11,9 +11,6 @@ far longer than the test: --max-solve-memory 1 stops it at its memory limit
 (exact and MPFR),
 and --timeout 2 with --progress always shows its rows counted, then stops
 inside it (exit 2, one line, nothing on standard output).
-memory: an instance whose chunk stages need about 140 MB (50 states, h = 5,
-every action in the data) with --max-memory 64 stops with exit 2 and one
-line saying it ran out of memory and in which stage.
 progress: with standard error on a terminal (a pty), olc_check draws the
 stages on it and clears the line; standard output is the report alone;
 --quiet and a non-terminal standard error draw nothing."""
@@ -157,39 +154,6 @@ def check_big_component(olc_check, directory):
     return failures
 
 
-def chunky_instance(states=50, h=5, seed=5):
-    """4 actions, 3 random successors each, the data every action at every
-    state: 4^5 chunks from each of 50 states, about 140 MB in double."""
-    import random
-    rng = random.Random(seed)
-    names = [str(s) for s in range(states)]
-    transitions = {n: {a: {names[t]: p for t, p in zip(rng.sample(range(states), 3), ["1/3", "1/4", "5/12"])}
-                       for a in "abcd"} for n in names}
-    rewards = {n: {a: f"{rng.randint(0, 99)}/100" for a in "abcd"} for n in names}
-    policy = {n: {a: "1/4" for a in "abcd"} for n in names}
-    return {"format": "olc-mdp/1", "gamma": "9/10", "h": h, "states": names, "actions": list("abcd"),
-            "transitions": transitions, "rewards": rewards,
-            "data": {"components": [{"weight": 1, "start": {n: f"1/{states}" for n in names}, "policy": policy}]}}
-
-
-def check_memory_limit(olc_check, directory):
-    path = directory / "chunky.json"
-    path.write_text(json.dumps(chunky_instance()))
-    began = time.monotonic()
-    run = subprocess.run([olc_check, "--scalar", "double", "--max-memory", "64", str(path)], capture_output=True,
-                         text=True)
-    elapsed = time.monotonic() - began
-    lines = run.stderr.splitlines()
-    failures = []
-    if run.returncode != 2 or run.stdout or len(lines) != 1 or "out of memory while computing " not in lines[0] \
-            or "(--max-memory 64 MiB" not in lines[0]:
-        failures.append(f"memory: --max-memory 64 gave exit {run.returncode}, {len(run.stdout)} characters on "
-                        f"standard output, standard error {run.stderr[:300]!r}")
-    if elapsed > 60:
-        failures.append(f"memory: --max-memory 64 stopped after {elapsed:.1f} s")
-    return failures
-
-
 def run_on_pty(command):
     """Runs command with standard error on a pty; returns (exit, stdout, what the terminal got)."""
     master, slave = pty.openpty()
@@ -253,7 +217,6 @@ def main():
         failures = check_timeout(args.olc_check, pathlib.Path(directory))
         failures += check_sweep_timeout(args.olc_sweep, pathlib.Path(directory))
         failures += check_big_component(args.olc_check, pathlib.Path(directory))
-        failures += check_memory_limit(args.olc_check, pathlib.Path(directory))
     failures += check_progress(args.olc_check, args.example)
     for line in failures:
         print(line)
