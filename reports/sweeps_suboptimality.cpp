@@ -48,7 +48,7 @@ std::vector<ColumnSpec> strong_columns() {
 }
 
 // The columns of strong_columns, from thm:suboptact's hypotheses as its module computes them.
-void describe(const StrongFamily& f, const results::ThmSuboptactHypotheses<Rational>& h, Cells& c) {
+void describe_strong_family(const StrongFamily& f, const results::ThmSuboptactHypotheses<Rational>& h, Cells& c) {
   detail::describe(f.instance, c);
   c["weight_star"] = f.weight_star;
   c["eps_D"] = constant(h.data_strong_olc);
@@ -85,7 +85,7 @@ Sweep suboptact() {
     const auto a = compute_facts(f.instance);
     const auto hypotheses = results::thm_suboptact_hypotheses(a);
     Cells c;
-    describe(f, hypotheses, c);
+    describe_strong_family(f, hypotheses, c);
     put_check(results::thm_suboptact(a), f.instance.mdp, c);
     c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(f.instance.mdp);
     c["note"] = interval_note(a.v_plus_ac, support_states(a.data_star.data));
@@ -115,7 +115,7 @@ Sweep suboptdqc() {
     const auto a = compute_facts(f.instance);
     const auto hypotheses = results::thm_suboptdqc_hypotheses(a);
     Cells c;
-    describe(f, hypotheses.suboptact, c);
+    describe_strong_family(f, hypotheses.suboptact, c);
     put_check(results::thm_suboptdqc(a), f.instance.mdp, c);
     c["in_scope"] = hypotheses_hold(hypotheses) && rewards_in_unit_interval(f.instance.mdp);
     c["note"] = interval_note(a.v_bullet, support_states(a.data_star.data));
