@@ -39,6 +39,7 @@ struct Options {
   std::uint64_t max_chunks = Limits{}.max_chunks;
   unsigned threads = 0;
   std::uint64_t max_solve_mib = default_linear_solve_memory >> 20;
+  std::uint64_t max_memory_mib = default_process_memory >> 20;
   bool json_output = false;
   bool chunks = true;
   bool exact_recheck = true;
@@ -146,6 +147,11 @@ int main(int argc, char** argv) {
                  "connected component of a policy's states); past it olc_check stops (exit 2)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40))
       ->capture_default_str();
+  app.add_option("--max-memory", options.max_memory_mib,
+                 "most resident memory, in MiB, the process may use (checked every 10 ms of work); past it "
+                 "olc_check stops (exit 2, one line naming the stage); 0: no limit")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 40))
+      ->capture_default_str();
   app.add_flag(
       "--no-chunks,--no-strong", [&](std::int64_t) { options.chunks = false; },
       "skip everything that enumerates chunks (strong OLC, Qhat+_ac, V+_ac, V-bullet, V*_ac)");
@@ -208,6 +214,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     set_worker_threads(options.threads);
     set_linear_solve_memory(options.max_solve_mib << 20);
+    run_control().set_memory_limit(options.max_memory_mib << 20);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : exit_bad_input;
@@ -277,8 +284,13 @@ int main(int argc, char** argv) {
     std::cerr << "olc_check: " << options.file << ": " << e.what()
               << "; raise --max-solve-memory, or use --scalar double (value iteration, no linear solve)\n";
     return exit_bad_input;
+  } catch (const MemoryLimitError& e) {
+    std::cerr << "olc_check: " << options.file << ": " << e.what()
+              << "; raise --max-memory, or try a smaller --max-chunks, --no-chunks or --scalar double\n";
+    return exit_bad_input;
   } catch (const std::bad_alloc&) {
-    std::cerr << "olc_check: " << options.file << ": out of memory; try a smaller --max-chunks, --no-chunks or "
+    std::cerr << "olc_check: " << options.file << ": out of memory while computing " << run_control().stage()
+              << "; try a smaller --max-chunks, --no-chunks or "
               << "--scalar double\n";
     return exit_bad_input;
   } catch (const std::exception& e) {  // a limit or a non-convergence: one line, never a crash

@@ -132,6 +132,7 @@ struct Options {
   std::string instance;  // --instance: the algorithms over --vary (reports/algorithm_sweep.hpp)
   std::vector<std::string> vary;
   double timeout = 0;  // seconds; 0: none
+  std::uint64_t max_memory_mib = default_process_memory >> 20;
 };
 
 Plan make_plan(const Sweep& sweep, const Options& o) {
@@ -467,12 +468,18 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", o.quiet, "no progress on standard error (shown only when it is a terminal)");
   app.add_option("--threads", o.threads, "worker threads for the per-start-state stages (0: one per core)")
       ->check(CLI::Range(0u, 1024u));
+  app.add_option("--max-memory", o.max_memory_mib,
+                 "most resident memory, in MiB, the process may use (checked every 10 ms of work); past it the "
+                 "sweep stops (exit 2, one line naming the stage; the CSV holds the rows done); 0: no limit")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 40))
+      ->capture_default_str();
   app.add_option("--timeout", o.timeout,
                  "stop after SECONDS (exit 2, one line naming the stage that was running; the CSV holds the rows done)")
       ->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
     set_worker_threads(o.threads);
+    run_control().set_memory_limit(o.max_memory_mib << 20);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     std::cerr << "olc_sweep: " << shortened(e.what(), 2000) << " (see --help)\n";
@@ -502,6 +509,9 @@ int main(int argc, char** argv) {
     seconds << o.timeout;
     return fail(exit_bad_usage, std::string(e.what()) + " (--timeout " + seconds.str() + " s), after " +
                                     std::to_string(rows_done) + " rows of the sweep");
+  } catch (const MemoryLimitError& e) {
+    return fail(exit_bad_usage, std::string(e.what()) + ", after " + std::to_string(rows_done) +
+                                    " rows of the sweep; raise --max-memory");
   } catch (const IoError& e) {
     return fail(exit_failure, e.what());
   } catch (const Usage& e) {

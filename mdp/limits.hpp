@@ -44,6 +44,15 @@ inline constexpr std::uint64_t default_linear_solve_memory = std::uint64_t{2} <<
 void set_linear_solve_memory(std::uint64_t bytes);
 std::uint64_t linear_solve_memory();
 
+// Resident memory the whole process may use, in bytes (olc_check
+// --max-memory): run_control() checks it at its ticks and stops the stage
+// with MemoryLimitError past it. The default leaves room, under 4 GB, for
+// what is allocated between two checks.
+inline constexpr std::uint64_t default_process_memory = std::uint64_t{3584} << 20;
+// The process's resident set now (Linux /proc/self/statm), in bytes; 0 when
+// it cannot be read.
+std::uint64_t resident_memory_bytes();
+
 // Worker threads of parallel_map (mdp/parallel.hpp): 0 means the machine's
 // cores. Set once by a tool (--threads) before any work starts.
 void set_worker_threads(unsigned threads);

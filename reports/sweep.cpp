@@ -6,9 +6,9 @@
 #include <new>
 #include <sstream>
 
-#include "mdp/run_control.hpp"
 #include "mdp/chunk_limit.hpp"
 #include "mdp/chunk_tree.hpp"
+#include "mdp/run_control.hpp"
 
 namespace olc::reports {
 
@@ -303,6 +303,8 @@ Summary run_sweep(const Sweep& sweep, const Plan& plan, const std::function<void
       for (auto& [name, value] : computed) cells[name] = std::move(value);
     } catch (const TimeoutError&) {
       throw;  // --timeout stops the sweep; it is not this row's failure
+    } catch (const MemoryLimitError&) {
+      throw;  // the process is past --max-memory: the rows after it would be too
     } catch (const std::bad_alloc&) {
       limit = "out of memory";
     } catch (const ChunkLimitError& e) {

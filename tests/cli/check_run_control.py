@@ -11,6 +11,11 @@ far longer than the test: --max-solve-memory 1 stops it at its memory limit
 (exact and MPFR),
 and --timeout 2 with --progress always shows its rows counted, then stops
 inside it (exit 2, one line, nothing on standard output).
+memory: an instance whose chunk stages need about 130 MB (50 states, h = 5,
+every action in the data; its peak measured without a limit) with
+--max-memory 64 stops with exit 2 and one line saying the memory limit was
+reached, in which stage and with more than 64 MiB resident;
+olc_sweep --max-memory 1 stops at once, the same way.
 progress: with standard error on a terminal (a pty), olc_check draws the
 stages on it and clears the line; standard output is the report alone;
 --quiet and a non-terminal standard error draw nothing."""
@@ -154,6 +159,60 @@ def check_big_component(olc_check, directory):
     return failures
 
 
+def chunky_instance(states=50, h=5, seed=5):
+    """4 actions, 3 random successors each, the data every action at every
+    state: 4^5 chunks from each of 50 states, about 130 MB in double."""
+    import random
+    rng = random.Random(seed)
+    names = [str(s) for s in range(states)]
+    transitions = {n: {a: {names[t]: p for t, p in zip(rng.sample(range(states), 3), ["1/3", "1/4", "5/12"])}
+                       for a in "abcd"} for n in names}
+    rewards = {n: {a: f"{rng.randint(0, 99)}/100" for a in "abcd"} for n in names}
+    policy = {n: {a: "1/4" for a in "abcd"} for n in names}
+    return {"format": "olc-mdp/1", "gamma": "9/10", "h": h, "states": names, "actions": list("abcd"),
+            "transitions": transitions, "rewards": rewards,
+            "data": {"components": [{"weight": 1, "start": {n: f"1/{states}" for n in names}, "policy": policy}]}}
+
+
+def check_memory_limit(olc_check, olc_sweep, directory):
+    path = directory / "chunky.json"
+    path.write_text(json.dumps(chunky_instance()))
+    failures = []
+    # Without the limit it finishes (the instance is not simply broken) and
+    # needs more than the limit: its peak resident set, from the kernel.
+    run = subprocess.run([sys.executable, "-c",
+                          "import resource, subprocess, sys; r = subprocess.run(sys.argv[1:], capture_output=True); "
+                          "print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)",
+                          olc_check, "--scalar", "double", "--quiet", "--max-memory", "0", str(path)],
+                         capture_output=True, text=True)
+    code, peak_kib = (int(x) for x in run.stdout.split())
+    if code != 0 or peak_kib < 100 * 1024:
+        failures.append(f"memory: without a limit exit {code}, peak {peak_kib} KiB (expected 0 and over 100 MiB)")
+    began = time.monotonic()
+    run = subprocess.run([olc_check, "--scalar", "double", "--max-memory", "64", str(path)], capture_output=True,
+                         text=True)
+    elapsed = time.monotonic() - began
+    lines = run.stderr.splitlines()
+    if run.returncode != 2 or run.stdout or len(lines) != 1 \
+            or not re.search(r"memory limit reached while computing [^;]+ \((\d+) MiB resident, limit 64 MiB\); "
+                             r"raise --max-memory", lines[0]) \
+            or int(re.search(r"\((\d+) MiB resident", lines[0]).group(1)) <= 64:
+        failures.append(f"memory: --max-memory 64 gave exit {run.returncode}, {len(run.stdout)} characters on "
+                        f"standard output, standard error {run.stderr[:300]!r}")
+    if elapsed > 60:
+        failures.append(f"memory: --max-memory 64 stopped after {elapsed:.1f} s")
+    print(f"memory: peak {peak_kib >> 10} MiB without a limit; --max-memory 64: exit {run.returncode} after "
+          f"{elapsed:.2f} s: {run.stderr.strip()}")
+    run = subprocess.run([olc_sweep, "thm:bcvbiastight", "--max-memory", "1", "--quiet"], capture_output=True,
+                         text=True)
+    lines = run.stderr.splitlines()
+    if run.returncode != 2 or len(lines) != 1 or "memory limit reached while computing" not in lines[0] \
+            or "MiB resident, limit 1 MiB), after 0 rows of the sweep; raise --max-memory" not in lines[0]:
+        failures.append(f"memory: olc_sweep --max-memory 1 gave exit {run.returncode}, standard error "
+                        f"{run.stderr[:300]!r}")
+    return failures
+
+
 def run_on_pty(command):
     """Runs command with standard error on a pty; returns (exit, stdout, what the terminal got)."""
     master, slave = pty.openpty()
@@ -217,6 +276,7 @@ def main():
         failures = check_timeout(args.olc_check, pathlib.Path(directory))
         failures += check_sweep_timeout(args.olc_sweep, pathlib.Path(directory))
         failures += check_big_component(args.olc_check, pathlib.Path(directory))
+        failures += check_memory_limit(args.olc_check, args.olc_sweep, pathlib.Path(directory))
     failures += check_progress(args.olc_check, args.example)
     for line in failures:
         print(line)
