@@ -7,8 +7,10 @@
 #   scripts/bootstrap.sh tools   every tool: olc_check, olc_sweep, olc_import, olc_search
 #                                (BUILD_TESTING=OFF, OLC_UNITY_BUILD=ON)
 #   scripts/bootstrap.sh tests   everything, with the test suites (BUILD_TESTING=ON,
-#                                OLC_UNITY_BUILD=OFF: an edit recompiles one file);
-#                                the default when no mode is given
+#                                OLC_UNITY_BUILD=ON, the suites too); the default
+#                                when no mode is given. For edit-compile cycles
+#                                configure with -DOLC_UNITY_BUILD=OFF instead: an
+#                                edit then recompiles one file, not its batch
 #
 # All modes use the same build directory: switching reconfigures it and
 # rebuilds only what changed. A new build directory uses Ninja (it compiles a
@@ -22,7 +24,7 @@ targets=()
 case "$mode" in
   check) testing=OFF unity=ON targets=(--target olc_check) ;;
   tools) testing=OFF unity=ON ;;
-  tests) testing=ON unity=OFF ;;
+  tests) testing=ON unity=ON ;;
   *)
     echo "usage: $0 [check|tools|tests]" >&2
     exit 2

@@ -125,15 +125,26 @@ if [[ ! -f $build/CMakeCache.txt ]]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >> "$log" 2>&1 || { echo "mutate.sh: cmake failed (see $log)" >&2; exit 1; }
 fi
 
-build_target() { cmake --build "$build" --target "$1" -j 1 >> "$log" 2>&1; }
+# A suite is named by its file's stem (test_reference for
+# tests/reference/test_reference.cpp); it lives in its folder's executable and
+# is run alone by a GoogleTest filter, both read from the table olc_test
+# writes (<build>/tests/suite_files.tsv: stem, executable, filter).
+suite_field() {
+  awk -F '\t' -v s="$1" -v f="$2" '$1 == s { print $f; exit }' "$build/tests/suite_files.tsv"
+}
 
-# The binary of a test target (olc_test puts them in <build>/tests).
-binary_of() { echo "$build/tests/$1"; }
+build_target() {
+  local target
+  target=$(suite_field "$1" 2)
+  [[ -n $target ]] || { echo "mutate.sh: no suite $1 in $build/tests/suite_files.tsv" >> "$log"; return 1; }
+  cmake --build "$build" --target "$target" -j 1 >> "$log" 2>&1
+}
 
 run_target() {
   local bin
-  bin=$(binary_of "$1")
-  (cd "$build/tests" && timeout "$timeout_seconds" "$bin" --gtest_brief=1) >> "$log" 2>&1
+  bin=$build/tests/$(suite_field "$1" 2)
+  (cd "$build/tests" && timeout "$timeout_seconds" "$bin" --gtest_brief=1 "--gtest_filter=$(suite_field "$1" 3)") \
+    >> "$log" 2>&1
 }
 
 # Baselines: each target must build and pass unmutated (cached per commit;
@@ -153,17 +164,17 @@ baseline() {
   [[ $state == pass ]]
 }
 
-# Every test target whose translation unit includes the file (for kernel .cpp
-# files: every test target, they all link olc_kernel).
+# Every suite whose translation unit includes the file (for kernel .cpp
+# files: every suite, they all link olc_kernel).
 affected_targets() {
   local file=$1
   python3 - "$build/compile_commands.json" "$root" "$file" << 'EOF'
 import json, os, re, shlex, subprocess, sys
 commands, root, file = sys.argv[1], sys.argv[2], sys.argv[3]
-target_of = re.compile(r"CMakeFiles/(test_[^/]+)\.dir/")
+suite_file = re.compile(r"/tests/[^/]+/(test_[^/]+)\.cpp$")
 out = set()
 for entry in json.load(open(commands)):
-    m = target_of.search(entry.get("output", "") or entry["command"])
+    m = suite_file.search(entry["file"])
     if not m:
         continue
     if file.endswith(".cpp"):

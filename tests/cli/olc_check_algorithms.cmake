@@ -1,1 +1,1 @@
-olc_test(test_olc_check_algorithms cli/test_olc_check_algorithms.cpp cli algorithms)
+olc_test(cli/test_olc_check_algorithms.cpp cli algorithms)

@@ -15,6 +15,7 @@
 #include "support/instances.hpp"
 #include "support/run_tool.hpp"
 
+namespace test_olc_check {
 namespace {
 
 using olc::test_support::Run;
@@ -603,3 +604,5 @@ TEST(OlcCheckFrom, BadImportsAreOneLineExitTwo) {
   EXPECT_NE(bad.err.find("olc_check_input_"), std::string::npos) << bad.err;
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
 }
+
+}  // namespace test_olc_check

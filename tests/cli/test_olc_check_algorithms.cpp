@@ -13,6 +13,7 @@
 
 #include "support/run_tool.hpp"
 
+namespace test_olc_check_algorithms {
 namespace {
 
 using olc::test_support::Run;
@@ -87,3 +88,5 @@ TEST(OlcCheckAlgorithms, ReadableTableAndFloatingModes) {
   auto x = algorithm(nlohmann::json::parse(floating.out), "QC")["states"]["X"];
   EXPECT_NEAR(x["true"].get<double>(), 0.9, 1e-12);
 }
+
+}  // namespace test_olc_check_algorithms

@@ -12,6 +12,7 @@
 #include "reports/sweep.hpp"
 #include "support/run_tool.hpp"
 
+namespace test_olc_sweep_algorithms {
 namespace {
 
 using olc::test_support::Run;
@@ -72,3 +73,5 @@ TEST(OlcSweepAlgorithms, BadVaryExitsTwo) {
   }
   EXPECT_EQ(run_olc_sweep("--vary h=1:2").exit_code, 2);  // --vary without --instance
 }
+
+}  // namespace test_olc_sweep_algorithms

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+namespace test_olc_sweep_limits {
 namespace {
 
 std::string slurp(const std::filesystem::path& p) {
@@ -47,3 +48,5 @@ TEST(OlcSweepLimits, ChunkLimitRowIsALimit) {
   EXPECT_EQ(rows.find("error:"), std::string::npos) << rows;
   std::filesystem::remove_all(dir);
 }
+
+}  // namespace test_olc_sweep_limits

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+namespace test_olc_sweep_options {
 namespace {
 
 struct Run {
@@ -113,3 +114,5 @@ TEST(OlcSweepOptions, CommandLineErrorsAreOneLine) {
   // A newline in a value is escaped in the message.
   expect_refused(run_sweep("thm:bcvbiastight --grid \"$(printf 'h=x\\ny')\""), 2, "'x\\ny' is not a number");
 }
+
+}  // namespace test_olc_sweep_options

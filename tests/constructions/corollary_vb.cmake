@@ -1,1 +1,1 @@
-olc_test(test_corollary_vb constructions/test_corollary_vb.cpp corollary:vb)
+olc_test(constructions/test_corollary_vb.cpp corollary:vb)

@@ -1,1 +1,1 @@
-olc_test(test_corollary_vbtight constructions/test_corollary_vbtight.cpp corollary:vbtight)
+olc_test(constructions/test_corollary_vbtight.cpp corollary:vbtight)

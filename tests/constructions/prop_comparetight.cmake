@@ -1,1 +1,1 @@
-olc_test(test_prop_comparetight constructions/test_prop_comparetight.cpp prop:comparetight)
+olc_test(constructions/test_prop_comparetight.cpp prop:comparetight)

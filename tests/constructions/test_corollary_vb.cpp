@@ -20,6 +20,7 @@
 
 using namespace olc;
 
+namespace test_corollary_vb {
 namespace {
 
 struct Outcome {
@@ -158,3 +159,5 @@ TEST(VbBound, HillClimbFindsNoViolation) {
 }
 
 }  // namespace
+
+}  // namespace test_corollary_vb

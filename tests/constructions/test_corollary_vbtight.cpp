@@ -11,6 +11,7 @@
 
 using namespace olc;
 
+namespace test_corollary_vbtight {
 namespace {
 
 const std::vector<Rational> gammas{Rational(0),    Rational(1, 100), Rational(1, 10),
@@ -82,3 +83,5 @@ TEST(VbTightExample, BundledJsonIsTheConstruction) {
 }
 
 }  // namespace
+
+}  // namespace test_corollary_vbtight

@@ -13,6 +13,7 @@
 
 using namespace olc;
 
+namespace test_prop_comparetight {
 namespace {
 
 constexpr int X = 0;
@@ -147,3 +148,5 @@ TEST(CompareTightExample, BundledJsonIsTheConstruction) {
 }
 
 }  // namespace
+
+}  // namespace test_prop_comparetight

@@ -19,6 +19,7 @@
 
 using namespace olc;
 
+namespace test_thm_bcvbias {
 namespace {
 
 struct Outcome {
@@ -164,3 +165,5 @@ TEST(BcvbiasBound, HillClimbFindsNoViolation) {
 }
 
 }  // namespace
+
+}  // namespace test_thm_bcvbias

@@ -14,6 +14,7 @@
 
 using namespace olc;
 
+namespace test_thm_bcvbiastight {
 namespace {
 
 const std::vector<Rational> gammas{Rational(0),    Rational(1, 100), Rational(1, 10),
@@ -122,3 +123,5 @@ TEST(BcvbiasTightExample, BundledJsonIsTheConstruction) {
 }
 
 }  // namespace
+
+}  // namespace test_thm_bcvbiastight

@@ -20,6 +20,7 @@
 
 using namespace olc;
 
+namespace test_thm_ddyn_con {
 namespace {
 
 struct Outcome {
@@ -151,3 +152,5 @@ TEST(DdynConBound, HillClimbFindsNoViolation) {
 }
 
 }  // namespace
+
+}  // namespace test_thm_ddyn_con

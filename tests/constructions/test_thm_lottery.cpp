@@ -12,6 +12,7 @@
 
 using namespace olc;
 
+namespace test_thm_lottery {
 namespace {
 
 constexpr int A = 0;
@@ -131,3 +132,5 @@ TEST(LotteryExample, BundledJsonIsTheConstruction) {
 }
 
 }  // namespace
+
+}  // namespace test_thm_lottery

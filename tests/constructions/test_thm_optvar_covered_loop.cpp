@@ -21,6 +21,7 @@
 
 using namespace olc;
 
+namespace test_thm_optvar_covered_loop {
 namespace {
 
 constexpr int X = 0;
@@ -105,3 +106,5 @@ TEST(ThmOptvarCoveredLoop, ModuleVerdictHolds) {
     EXPECT_EQ(row.main().margin, bounds::optvar_corrected(p.gamma, h, f.theta_local, f.theta_global) - gap);
   }
 }
+
+}  // namespace test_thm_optvar_covered_loop

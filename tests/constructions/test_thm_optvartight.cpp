@@ -26,6 +26,7 @@
 using namespace olc;
 using constructions::OptvarTightParameters;
 
+namespace test_thm_optvartight {
 namespace {
 
 constexpr int X = 0;
@@ -209,3 +210,5 @@ TEST(ThmOptvarTight, LemmaFlowerOptimalChunkValue) {
   auto opt = optimal_values(instance.mdp);
   EXPECT_LT(opt.V[X] - optimal_chunk_value(instance.mdp, 3).V[X], p.c / (1 - p.gamma));
 }
+
+}  // namespace test_thm_optvartight

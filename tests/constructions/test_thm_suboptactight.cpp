@@ -19,6 +19,7 @@ using constructions::SuboptactTightParameters;
 using constructions::SuboptactTightStates;
 using R = Rational;
 
+namespace test_thm_suboptactight {
 namespace {
 
 struct Cell {
@@ -378,3 +379,5 @@ TEST(SuboptactTight, BundledExampleIsTheConstruction) {
 }
 
 }  // namespace
+
+}  // namespace test_thm_suboptactight

@@ -21,6 +21,7 @@ using constructions::SuboptactTightParameters;
 using constructions::SuboptactTightStates;
 using R = Rational;
 
+namespace test_thm_suboptactight_slips {
 namespace {
 
 // The six chunks of the proof: first action f, second s, the rest f.
@@ -93,3 +94,5 @@ TEST(SuboptactTightSlips, TotalVariationAtTheLastStep) {
     EXPECT_EQ(tv_at_h(chunk(h, 0, 2)), 0);    // bullet: printed eps at every h'
   }
 }
+
+}  // namespace test_thm_suboptactight_slips

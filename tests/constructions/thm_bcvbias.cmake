@@ -1,1 +1,1 @@
-olc_test(test_thm_bcvbias constructions/test_thm_bcvbias.cpp thm:bcvbias)
+olc_test(constructions/test_thm_bcvbias.cpp thm:bcvbias)

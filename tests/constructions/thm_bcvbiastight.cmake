@@ -1,1 +1,1 @@
-olc_test(test_thm_bcvbiastight constructions/test_thm_bcvbiastight.cpp thm:bcvbiastight)
+olc_test(constructions/test_thm_bcvbiastight.cpp thm:bcvbiastight)

@@ -1,1 +1,1 @@
-olc_test(test_thm_ddyn_con constructions/test_thm_ddyn_con.cpp thm:ddyn-con)
+olc_test(constructions/test_thm_ddyn_con.cpp thm:ddyn-con)

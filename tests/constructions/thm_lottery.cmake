@@ -1,1 +1,1 @@
-olc_test(test_thm_lottery constructions/test_thm_lottery.cpp thm:lottery)
+olc_test(constructions/test_thm_lottery.cpp thm:lottery)

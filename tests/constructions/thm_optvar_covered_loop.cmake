@@ -1,1 +1,1 @@
-olc_test(test_thm_optvar_covered_loop constructions/test_thm_optvar_covered_loop.cpp thm:optvar)
+olc_test(constructions/test_thm_optvar_covered_loop.cpp thm:optvar)

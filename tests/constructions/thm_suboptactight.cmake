@@ -1,1 +1,1 @@
-olc_test(test_thm_suboptactight constructions/test_thm_suboptactight.cpp thm:suboptactight lemma:opt-comp)
+olc_test(constructions/test_thm_suboptactight.cpp thm:suboptactight lemma:opt-comp)

@@ -1,1 +1,1 @@
-olc_test(test_thm_suboptactight_slips constructions/test_thm_suboptactight_slips.cpp thm:suboptactight)
+olc_test(constructions/test_thm_suboptactight_slips.cpp thm:suboptactight)

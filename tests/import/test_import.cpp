@@ -21,6 +21,7 @@
 
 using namespace olc;
 
+namespace test_import {
 namespace {
 
 const Rational half(1, 2);
@@ -612,3 +613,5 @@ TEST(OlcImport, HelpDocumentsEveryOption) {
                              "--episodes", "--init", "--rewards", "--snap", "--export-prism", "--no-check"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
+
+}  // namespace test_import

@@ -1,2 +1,2 @@
 # The chunk prefix tree at h = 10^5: no recursion h deep, memory linear in h.
-olc_test(test_chunk_tree_depth mdp/test_chunk_tree_depth.cpp mdp)
+olc_test(mdp/test_chunk_tree_depth.cpp mdp)

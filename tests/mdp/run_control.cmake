@@ -1,2 +1,2 @@
 # The run control's memory limit: resident memory measured, growth stopped.
-olc_test(test_run_control mdp/test_run_control.cpp mdp)
+olc_test(mdp/test_run_control.cpp mdp)

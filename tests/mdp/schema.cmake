@@ -1,7 +1,7 @@
 # docs/olc-mdp-1.schema.json agrees with olc_check: a Python check with
 # python3-jsonschema (examples/ and good_inputs/ validate, bad_inputs/ do not),
 # and the reader's own verdicts on the same files.
-olc_test(test_schema_inputs mdp/test_schema_inputs.cpp schema)
+olc_test(mdp/test_schema_inputs.cpp schema)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME schema.olc_mdp_1_agrees_with_olc_check

@@ -11,6 +11,7 @@
 
 using namespace olc;
 
+namespace test_chunk_tree_depth {
 namespace {
 
 // Peak resident set size of this process in MiB (VmHWM), -1 if unknown.
@@ -122,3 +123,5 @@ TEST(ChunkTreeDepth, EnumerationOrderAndProbabilities) {
   });
   EXPECT_EQ(leaves, std::uint64_t{1} << h);
 }
+
+}  // namespace test_chunk_tree_depth

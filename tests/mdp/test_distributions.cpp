@@ -7,6 +7,7 @@
 
 using namespace olc;
 
+namespace test_distributions {
 namespace {
 constexpr int A = 0, B = 1, C = 2, u = 0, v = 1;
 }
@@ -140,3 +141,5 @@ TEST(Validation, PolicySilentAtAReachedState) {
     EXPECT_NE(std::string(e.what()).find("reaches at step 1"), std::string::npos) << e.what();
   }
 }
+
+}  // namespace test_distributions

@@ -3,22 +3,10 @@
 #include "mdp/distributions.hpp"
 #include "mdp/json_io.hpp"
 #include "support/instances.hpp"
+#include "support/read_error.hpp"
 
 using namespace olc;
-
-namespace {
-
-InputError read_error(const std::string& text, const ReadOptions& options = {}) {
-  try {
-    read_instance_string(text, options);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for:\n" << text;
-  return InputError("", "");
-}
-
-}  // namespace
+using olc::test::read_error;
 
 TEST(ReadInstance, ReadsTheForkMdp) {
   auto instance = read_instance_string(test::fork_mdp(test::fork_components));

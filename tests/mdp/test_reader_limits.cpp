@@ -10,9 +10,12 @@
 #include "mdp/json_io.hpp"
 #include "mdp/validate.hpp"
 #include "support/instances.hpp"
+#include "support/read_error.hpp"
 
 using namespace olc;
+using olc::test::read_error;
 
+namespace test_reader_limits {
 namespace {
 
 // One state "s", one action "a"; the fields given replace the defaults.
@@ -53,10 +56,6 @@ Error error_of(Read read) {
   }
   ADD_FAILURE() << "no error thrown";
   return Error("", "");
-}
-
-InputError read_error(const std::string& text, const ReadOptions& options = {}) {
-  return error_of([&] { read_instance_string(text, options); });
 }
 
 bool contains(const std::exception& e, const std::string& part) {
@@ -290,3 +289,5 @@ TEST(ReaderMessages, AnOpenSupportNamesAFewStates) {
   EXPECT_TRUE(contains(e, "'s1' (reached from 's0')")) << e.what();
   EXPECT_TRUE(contains(e, " and 15 more")) << e.what();
 }
+
+}  // namespace test_reader_limits

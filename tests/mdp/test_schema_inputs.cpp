@@ -11,6 +11,7 @@
 
 using namespace olc;
 
+namespace test_schema_inputs {
 namespace {
 
 std::vector<std::filesystem::path> json_files(const std::string& folder) {
@@ -48,3 +49,5 @@ TEST(SchemaInputs, TheReaderAcceptsEveryGoodInputAndExample) {
   files.insert(files.end(), examples.begin(), examples.end());
   for (const auto& file : files) EXPECT_NO_THROW(read_instance_file(file.string())) << file;
 }
+
+}  // namespace test_schema_inputs

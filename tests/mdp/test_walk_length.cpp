@@ -14,7 +14,7 @@
 
 using namespace olc;
 
-namespace {
+namespace test_walk_length {
 
 template <class S>
 Instance<S> as_scalar(const Instance<Rational>& exact) {
@@ -49,8 +49,6 @@ void expect_loop_path(const SegmentPath<S>& p, int h) {
   for (int a : p.actions) ASSERT_EQ(a, 0);
   EXPECT_EQ(p.value, S(1));
 }
-
-}  // namespace
 
 // h = 100000: the paths copied per step held h^2 / 2 entries per path and
 // level (tens of GB); linear work takes seconds (11 s in exact mode under
@@ -121,3 +119,5 @@ TYPED_TEST(WalkLength, WalkPastTheChunksIsAnInputError) {
         << e.what();
   }
 }
+
+}  // namespace test_walk_length

@@ -1,1 +1,1 @@
-olc_test(test_determinism properties/test_determinism.cpp properties)
+olc_test(properties/test_determinism.cpp properties)

@@ -1,2 +1,2 @@
 # Limits in checked or saturating arithmetic (--max-chunks, the chunk count).
-olc_test(test_limit_arithmetic properties/test_limit_arithmetic.cpp properties)
+olc_test(properties/test_limit_arithmetic.cpp properties)

@@ -1,1 +1,1 @@
-olc_test(test_reachable properties/test_reachable.cpp properties)
+olc_test(properties/test_reachable.cpp properties)

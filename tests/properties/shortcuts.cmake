@@ -1,1 +1,1 @@
-olc_test(test_shortcuts properties/test_shortcuts.cpp def:ss properties)
+olc_test(properties/test_shortcuts.cpp def:ss properties)

@@ -1,1 +1,1 @@
-olc_test(test_suboptimality properties/test_suboptimality.cpp properties def:suboptdata def:suboptdata-complete)
+olc_test(properties/test_suboptimality.cpp properties def:suboptdata def:suboptdata-complete)

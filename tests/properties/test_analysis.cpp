@@ -7,6 +7,7 @@
 
 using namespace olc;
 
+namespace test_analysis {
 namespace {
 const ResultRow<Rational>& row(const Analysis<Rational>& a, const std::string& label) {
   if (const auto* r = find_row(a, label)) return *r;
@@ -115,3 +116,5 @@ TEST(TheoremPanel, ValueOfEachTieBreakWhenTheyDiffer) {
   EXPECT_EQ(by_tie[1].second.lo, Rational(45, 38));
   EXPECT_EQ(by_tie[1].second.hi, Rational(45, 38));
 }
+
+}  // namespace test_analysis

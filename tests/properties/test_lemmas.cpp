@@ -20,6 +20,7 @@
 
 using namespace olc;
 
+namespace test_lemmas {
 namespace {
 
 constexpr int A = 0, B = 1, C = 2, u = 0, v = 1;
@@ -550,3 +551,5 @@ TEST(LemmaOptMono, RandomInstancesAndChunks) {
   std::cout << "[lemma:opt-mono] " << checked << " (state, chunk prefix) pairs\n";
   EXPECT_GE(checked, 10000);
 }
+
+}  // namespace test_lemmas

@@ -10,6 +10,7 @@
 
 using namespace olc;
 
+namespace test_limit_arithmetic {
 namespace {
 
 // One state, two actions looping, the data playing both uniformly: 2^h chunks.
@@ -43,3 +44,5 @@ TEST(LimitArithmetic, ChunkCountPastEveryLimitSaysLowerH) {
     EXPECT_EQ(chunk_limit_advice(e, ""), "; lower h");  // a tool with no chunk-limit option
   }
 }
+
+}  // namespace test_limit_arithmetic

@@ -12,6 +12,7 @@
 
 using namespace olc;
 
+namespace test_reachable {
 namespace {
 
 // `instance` with `extra` more states "<prefix>0", ...: the original states keep
@@ -305,3 +306,5 @@ TEST(Reachable, AllStatesAnalysesTheUnreachedStatesToo) {
   EXPECT_TRUE(whole.every_state());
   for (int s = 0; s < 3; ++s) expect_same_at_state(every, s, r.analysis, s);
 }
+
+}  // namespace test_reachable

@@ -13,6 +13,7 @@
 
 using namespace olc;
 
+namespace test_shortcuts {
 namespace {
 constexpr int A = 0, B = 1, C = 2, u = 0;
 
@@ -101,3 +102,5 @@ TEST(Shortcuts, EqualsBruteForceOnRandomInstances) {
               stochastic_shortcuts(mdp, instance.h, opt.V).theta);
   }
 }
+
+}  // namespace test_shortcuts

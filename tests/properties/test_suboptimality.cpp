@@ -10,6 +10,7 @@
 
 using namespace olc;
 
+namespace test_suboptimality {
 namespace {
 
 // Fork (gamma = 9/10), data uniform at A, u at B, v at C. At A both actions
@@ -76,3 +77,5 @@ TEST(Suboptimality, OptimalDataLosesNothing) {
 }
 
 }  // namespace
+
+}  // namespace test_suboptimality

@@ -23,6 +23,7 @@ using namespace olc;
 using namespace olc::test::chunked;
 using R = Rational;
 
+namespace test_thm_compare {
 namespace {
 
 struct Result {
@@ -197,3 +198,5 @@ TEST(Compare, PerturbedConstruction) {
 }
 
 }  // namespace
+
+}  // namespace test_thm_compare

@@ -25,6 +25,7 @@
 
 using namespace olc;
 
+namespace test_thm_optvar {
 namespace {
 
 constexpr int X = 0;
@@ -302,3 +303,5 @@ TEST(ThmOptvar, PerturbedConstructionsRespectCorrectedBound) {
   std::cout << "[thm:optvar] perturbed constructions in scope: " << n << ", largest actual/corrected " << best << "\n";
   EXPECT_GT(n, 40);
 }
+
+}  // namespace test_thm_optvar

@@ -18,6 +18,7 @@
 
 using namespace olc;
 
+namespace test_thm_ssf_bound {
 namespace {
 
 struct SsfMeasure {
@@ -274,3 +275,5 @@ TEST(ThmSsfBound, TargetedDilution) {
         }
   std::cout << "[thm:ssf-bound] targeted dilution: " << n << " instances, largest actual/bound " << best << "\n";
 }
+
+}  // namespace test_thm_ssf_bound

@@ -19,6 +19,7 @@ using namespace olc;
 using namespace olc::test::chunked;
 using R = Rational;
 
+namespace test_thm_suboptact {
 namespace {
 
 struct Result {
@@ -194,3 +195,5 @@ TEST(Suboptact, ConstructionApproachesTheBound) {
 }
 
 }  // namespace
+
+}  // namespace test_thm_suboptact

@@ -22,6 +22,7 @@ using namespace olc;
 using namespace olc::test::chunked;
 using R = Rational;
 
+namespace test_thm_suboptdqc {
 namespace {
 
 struct Result {
@@ -126,3 +127,5 @@ TEST(Suboptdqc, ConstructionOutsideAndInsideTheCorrectedScope) {
 }
 
 }  // namespace
+
+}  // namespace test_thm_suboptdqc

@@ -13,6 +13,7 @@
 
 using namespace olc;
 
+namespace test_variability {
 namespace {
 constexpr int A = 0, B = 1, C = 2, u = 0, v = 1;
 }
@@ -90,3 +91,5 @@ TEST(Variability, EqualsBruteForceOnRandomInstances) {
   }
   EXPECT_EQ(checked, 300);
 }
+
+}  // namespace test_variability

@@ -15,6 +15,7 @@
 
 using namespace olc;
 
+namespace test_verdicts {
 namespace {
 
 template <class S>
@@ -268,3 +269,5 @@ TEST(Verdicts, FloatingScalarsNeverContradictTheExactPanel) {
     std::cout << "[agreement] " << name << ": " << count << " instances, " << undecided[name]
               << " floating rows undecided\n";
 }
+
+}  // namespace test_verdicts

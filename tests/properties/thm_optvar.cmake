@@ -1,1 +1,1 @@
-olc_test(test_thm_optvar properties/test_thm_optvar.cpp thm:optvar)
+olc_test(properties/test_thm_optvar.cpp thm:optvar)

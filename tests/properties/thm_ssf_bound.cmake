@@ -1,1 +1,1 @@
-olc_test(test_thm_ssf_bound properties/test_thm_ssf_bound.cpp thm:ssf-bound)
+olc_test(properties/test_thm_ssf_bound.cpp thm:ssf-bound)

@@ -1,1 +1,1 @@
-olc_test(test_thm_suboptdqc properties/test_thm_suboptdqc.cpp thm:suboptdqc)
+olc_test(properties/test_thm_suboptdqc.cpp thm:suboptdqc)

@@ -1,1 +1,1 @@
-olc_test(test_variability properties/test_variability.cpp def:opt-var properties)
+olc_test(properties/test_variability.cpp def:opt-var properties)

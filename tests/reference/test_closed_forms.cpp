@@ -10,6 +10,7 @@
 using namespace olc;
 using Q = Rational;
 
+namespace test_closed_forms {
 namespace {
 Q q(long p, long d = 1) { return Q(p) / Q(d); }
 }  // namespace
@@ -115,3 +116,5 @@ TEST(ClosedForms, SsfBound) {
   // gamma = 3/4, h = 1, alpha = 1/5, theta = 1/10: (1/5)/((1/16)(1 - 3/5)) = 8; 8 + 6/5 = 46/5.
   EXPECT_EQ(bounds::ssf_bound(q(3, 4), 1, q(1, 5), q(1, 10)), q(46, 5));
 }
+
+}  // namespace test_closed_forms

@@ -18,6 +18,7 @@
 using namespace olc;
 using reference::Q;
 
+namespace test_reference {
 namespace {
 
 // --- Printing, for the messages of a mismatch ---
@@ -397,3 +398,5 @@ TEST(Reference, SparseRecordedAndComponents) {
     }
   }
 }
+
+}  // namespace test_reference

@@ -9,6 +9,7 @@
 using namespace olc;
 using Q = Rational;
 
+namespace test_verdict_logic {
 namespace {
 
 Q q(long p, long d = 1) { return Q(p) / Q(d); }
@@ -140,3 +141,5 @@ TEST(VerdictLogic, RowIsItsWorstCheck) {
   finish_row(tight);
   EXPECT_EQ(tight.verdict, Verdict::informational);
 }
+
+}  // namespace test_verdict_logic

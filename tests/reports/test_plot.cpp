@@ -12,6 +12,7 @@
 
 using namespace olc::reports;
 
+namespace test_plot {
 namespace {
 
 std::size_t count(const std::string& text, const std::string& part) {
@@ -136,3 +137,5 @@ TEST(Plot, BoundScatterIsLogarithmicWhenPositiveValuesSpanMoreThanAHundred) {
   EXPECT_EQ(count(positive, "set logscale xy"), 1u);
   EXPECT_EQ(count(positive, "tics add"), 0u);
 }
+
+}  // namespace test_plot

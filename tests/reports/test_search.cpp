@@ -29,6 +29,7 @@ extern char** environ;
 
 #include "support/run_tool.hpp"
 
+namespace test_search {
 namespace {
 
 using namespace olc;
@@ -387,3 +388,5 @@ TEST(Errata, SuboptactProofAlgebra) {
 }
 
 }  // namespace
+
+}  // namespace test_search

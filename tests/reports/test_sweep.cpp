@@ -26,17 +26,31 @@ using namespace olc;
 using namespace olc::reports;
 namespace fs = std::filesystem;
 
+namespace test_sweep {
 namespace {
+
+bool work_dir_made = false;
 
 const fs::path& work_dir() {
   static const fs::path dir = [] {
     fs::path d = fs::temp_directory_path() / ("olc_test_sweep_" + std::to_string(getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
+    work_dir_made = true;
     return d;
   }();
   return dir;
 }
+
+// The work directory goes when the tests end (the executable, and GoogleTest's
+// main, are shared with the other reports suites).
+struct RemoveWorkDir : ::testing::Environment {
+  void TearDown() override {
+    std::error_code ec;
+    if (work_dir_made) fs::remove_all(work_dir(), ec);
+  }
+};
+[[maybe_unused]] const auto* const remove_work_dir = ::testing::AddGlobalTestEnvironment(new RemoveWorkDir);
 
 pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
   std::vector<std::string> all{OLC_SWEEP_BINARY};
@@ -314,10 +328,4 @@ TEST(Sweep, CsvReaderRejectsTruncatedTables) {
   EXPECT_THROW(parse_csv("a,b\n1\n"), std::runtime_error);
 }
 
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  int status = RUN_ALL_TESTS();
-  std::error_code ec;
-  fs::remove_all(work_dir(), ec);
-  return status;
-}
+}  // namespace test_sweep

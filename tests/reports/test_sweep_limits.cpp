@@ -12,6 +12,7 @@
 using namespace olc;
 using namespace olc::reports;
 
+namespace test_sweep_limits {
 namespace {
 
 // A bound sweep whose row for seed s: 2 runs out of memory, 3 meets the chunk
@@ -125,3 +126,5 @@ TEST(SweepLimits, SeedsThatWouldWrapAreRejected) {
   auto r = run(throwing_bound_sweep(), plan);
   EXPECT_EQ(cell(r.table, 1, "seed"), std::to_string(std::numeric_limits<std::int64_t>::max()));
 }
+
+}  // namespace test_sweep_limits

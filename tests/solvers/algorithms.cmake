@@ -1,1 +1,1 @@
-olc_test(test_algorithms solvers/test_algorithms.cpp solvers algorithms)
+olc_test(solvers/test_algorithms.cpp solvers algorithms)

@@ -1,1 +1,1 @@
-olc_test(test_exact_solve solvers/test_exact_solve.cpp solvers)
+olc_test(solvers/test_exact_solve.cpp solvers)

@@ -13,6 +13,7 @@
 
 using namespace olc;
 
+namespace test_algorithms {
 namespace {
 
 Instance<Rational> example(const std::string& name) {
@@ -350,3 +351,5 @@ TEST(Algorithms, MpfrWithinItsCertifiedBound) {
   }
   EXPECT_GE(compared, 40);
 }
+
+}  // namespace test_algorithms

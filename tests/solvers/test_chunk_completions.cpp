@@ -13,6 +13,7 @@
 
 using namespace olc;
 
+namespace test_chunk_completions {
 namespace {
 
 // A: a -> B, B: a -> W (reward 0); W: x -> X1 or X2 (1/2 each); X1: u -> A with
@@ -219,3 +220,5 @@ TEST(ChunkCompletions, AgreeWithBruteForceOverEveryCompletion) {
   std::cout << "[completions] " << compared << " instances compared (" << with_free_states << " with free states, "
             << star_compared << " with V*_ac), " << undefined << " with a state where no chunk runs blind\n";
 }
+
+}  // namespace test_chunk_completions

@@ -14,6 +14,7 @@
 
 using namespace olc;
 
+namespace test_exact_solve {
 namespace {
 
 enum class Shape { acyclic_chain, self_loops, several_cycles, one_component, without_options };
@@ -419,3 +420,5 @@ TEST(ExactSolve, EliminationTicksPerRowAndStopsAtItsMemoryLimit) {
   set_linear_solve_memory(default_linear_solve_memory);
   EXPECT_EQ(evaluate_choice(model, choice), value);
 }
+
+}  // namespace test_exact_solve

@@ -7,6 +7,7 @@
 
 using namespace olc;
 
+namespace test_values {
 namespace {
 constexpr int A = 0, B = 1, C = 2, u = 0, v = 1;
 const Rational gamma_fork(9, 10);
@@ -195,3 +196,5 @@ TEST(ValuesProperty, ValueIterationWithinItsCertifiedBound) {
   }
   EXPECT_GE(in_scope, 30);
 }
+
+}  // namespace test_values
