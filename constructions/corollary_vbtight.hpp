@@ -25,9 +25,10 @@ template <class S>
 Instance<S> corollary_vbtight(int h, const S& gamma, const S& delta) {
   std::vector<std::string> states{"X0"};
   for (int i = 1; i < h; ++i) {
-    states.push_back("X" + std::to_string(i));
-    states.push_back("A" + std::to_string(i));
-    states.push_back("B" + std::to_string(i));
+    // append, not "X" + ...: GCC 12 at -O3 warns falsely (-Wstringop-overflow) there.
+    states.push_back(std::string("X").append(std::to_string(i)));
+    states.push_back(std::string("A").append(std::to_string(i)));
+    states.push_back(std::string("B").append(std::to_string(i)));
   }
   states.push_back("Z");
   auto x = [](int i) { return i == 0 ? 0 : 3 * i - 2; };

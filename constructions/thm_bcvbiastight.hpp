@@ -25,8 +25,9 @@ Instance<S> thm_bcvbiastight(const BcvbiasTightParameters& p, const S& gamma, co
   const int h = p.h;
   std::vector<std::string> states{"X0"};
   for (int i = 1; i < h; ++i) {
-    states.push_back("X" + std::to_string(i));
-    states.push_back("X~" + std::to_string(i));
+    // append, not "X" + ...: GCC 12 at -O3 warns falsely (-Wstringop-overflow) there.
+    states.push_back(std::string("X").append(std::to_string(i)));
+    states.push_back(std::string("X~").append(std::to_string(i)));
   }
   states.push_back("Z");
   auto x = [](int i) { return i == 0 ? 0 : 2 * i - 1; };
