@@ -4,7 +4,7 @@ include(GoogleTest)
 # libraries: at -O1 a suite compiles in 55-65% of the CPU time of -O3 and runs
 # as fast (measured on test_thm_optvar, test_thm_compare, test_reference).
 add_compile_options($<$<CONFIG:Release>:-O1>)
-set(OLC_TEST_UNITY_BATCH 4 CACHE STRING "Suite files per unity translation unit (OLC_UNITY_BUILD; 0: a whole folder)")
+set(OLC_TEST_UNITY_BATCH 8 CACHE STRING "Suite files per unity translation unit (OLC_UNITY_BUILD; 0: a whole folder)")
 
 # One GoogleTest executable per tests/ folder (test_mdp, test_solvers, ...):
 # linking one executable per suite file dominated the build. Each suite file
