@@ -11,10 +11,10 @@ far longer than the test: --max-solve-memory 1 stops it at its memory limit
 (exact and MPFR),
 and --timeout 2 with --progress always shows its rows counted, then stops
 inside it (exit 2, one line, nothing on standard output).
-memory: an instance whose chunk stages need about 130 MB (50 states, h = 5,
+memory: an instance whose chunk stages need about 50 MB (30 states, h = 5,
 every action in the data; its peak measured without a limit) with
---max-memory 64 stops with exit 2 and one line saying the memory limit was
-reached, in which stage and with more than 64 MiB resident;
+--max-memory 32 stops with exit 2 and one line saying the memory limit was
+reached, in which stage and with more than 32 MiB resident;
 olc_sweep --max-memory 1 stops at once, the same way.
 progress: with standard error on a terminal (a pty), olc_check draws the
 stages on it and clears the line; standard output is the report alone;
@@ -159,9 +159,9 @@ def check_big_component(olc_check, directory):
     return failures
 
 
-def chunky_instance(states=50, h=5, seed=5):
+def chunky_instance(states=30, h=5, seed=5):
     """4 actions, 3 random successors each, the data every action at every
-    state: 4^5 chunks from each of 50 states, about 130 MB in double."""
+    state: 4^5 chunks from each of 30 states, about 50 MB in double."""
     import random
     rng = random.Random(seed)
     names = [str(s) for s in range(states)]
@@ -186,22 +186,22 @@ def check_memory_limit(olc_check, olc_sweep, directory):
                           olc_check, "--scalar", "double", "--quiet", "--max-memory", "0", str(path)],
                          capture_output=True, text=True)
     code, peak_kib = (int(x) for x in run.stdout.split())
-    if code != 0 or peak_kib < 100 * 1024:
-        failures.append(f"memory: without a limit exit {code}, peak {peak_kib} KiB (expected 0 and over 100 MiB)")
+    if code != 0 or peak_kib < 40 * 1024:
+        failures.append(f"memory: without a limit exit {code}, peak {peak_kib} KiB (expected 0 and over 40 MiB)")
     began = time.monotonic()
-    run = subprocess.run([olc_check, "--scalar", "double", "--max-memory", "64", str(path)], capture_output=True,
+    run = subprocess.run([olc_check, "--scalar", "double", "--max-memory", "32", str(path)], capture_output=True,
                          text=True)
     elapsed = time.monotonic() - began
     lines = run.stderr.splitlines()
     if run.returncode != 2 or run.stdout or len(lines) != 1 \
-            or not re.search(r"memory limit reached while computing [^;]+ \((\d+) MiB resident, limit 64 MiB\); "
+            or not re.search(r"memory limit reached while computing [^;]+ \((\d+) MiB resident, limit 32 MiB\); "
                              r"raise --max-memory", lines[0]) \
-            or int(re.search(r"\((\d+) MiB resident", lines[0]).group(1)) <= 64:
-        failures.append(f"memory: --max-memory 64 gave exit {run.returncode}, {len(run.stdout)} characters on "
+            or int(re.search(r"\((\d+) MiB resident", lines[0]).group(1)) <= 32:
+        failures.append(f"memory: --max-memory 32 gave exit {run.returncode}, {len(run.stdout)} characters on "
                         f"standard output, standard error {run.stderr[:300]!r}")
     if elapsed > 60:
-        failures.append(f"memory: --max-memory 64 stopped after {elapsed:.1f} s")
-    print(f"memory: peak {peak_kib >> 10} MiB without a limit; --max-memory 64: exit {run.returncode} after "
+        failures.append(f"memory: --max-memory 32 stopped after {elapsed:.1f} s")
+    print(f"memory: peak {peak_kib >> 10} MiB without a limit; --max-memory 32: exit {run.returncode} after "
           f"{elapsed:.2f} s: {run.stderr.strip()}")
     run = subprocess.run([olc_sweep, "thm:bcvbiastight", "--max-memory", "1", "--quiet"], capture_output=True,
                          text=True)
