@@ -17,10 +17,12 @@ namespace {
 
 constexpr std::uint64_t mib = std::uint64_t{1} << 20;
 
-// Allocates and touches `bytes`, so that they are resident.
+// Allocates and touches `bytes`, so that they are resident. The empty asm
+// makes the writes observable: clang otherwise elides the unused block.
 std::unique_ptr<char[]> touched(std::uint64_t bytes) {
   std::unique_ptr<char[]> block(new char[bytes]);
   std::memset(block.get(), 1, bytes);
+  asm volatile("" : : "r"(block.get()) : "memory");
   return block;
 }
 
