@@ -216,8 +216,9 @@ int main(int argc, char** argv) {
     set_linear_solve_memory(options.max_solve_mib << 20);
     run_control().set_memory_limit(options.max_memory_mib << 20);
   } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : exit_bad_input;
+    if (e.get_exit_code() == 0) return app.exit(e);                                // --help, --version
+    std::cerr << "olc_check: " << shortened(e.what(), 2000) << " (see --help)\n";  // one line, like every error
+    return exit_bad_input;
   }
   if (options.import.format.empty() && options.files.size() != 1) {
     std::cerr << "olc_check: give one instance file (several files only with --from)\n";

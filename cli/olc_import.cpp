@@ -11,6 +11,7 @@
 #include "mdp/import_instance.hpp"
 #include "mdp/import_prism.hpp"
 #include "mdp/json_io.hpp"
+#include "mdp/text.hpp"
 #include "properties/admissible.hpp"
 
 namespace {
@@ -148,8 +149,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int code = app.exit(e);
-    return code == 0 ? 0 : exit_bad_input;
+    if (e.get_exit_code() == 0) return app.exit(e);                                 // --help, --version
+    std::cerr << "olc_import: " << shortened(e.what(), 2000) << " (see --help)\n";  // one line, like every error
+    return exit_bad_input;
   }
   try {
     return run(o);

@@ -252,8 +252,15 @@ TEST(OlcCheckErrors, BadCommandLine) {
   auto directory = run_olc_check(std::string(OLC_SOURCE_DIR) + "/examples");
   EXPECT_EQ(directory.exit_code, 1);
   EXPECT_NE(directory.err.find("is a directory"), std::string::npos) << directory.err;
-  for (const char* bad : {"--max-chunks -1", "--max-chunks 18446744073709551616", "--max-chunks 0"})
-    EXPECT_EQ(run_olc_check(std::string(bad) + " x.json").exit_code, 2) << bad;
+  for (const char* bad : {"--max-chunks -1", "--max-chunks 18446744073709551616", "--max-chunks 0", "--max-memory abc",
+                          "--max-memory -1", "--scalar quad", "--no-such-option"}) {
+    auto run = run_olc_check(std::string(bad) + " x.json");
+    EXPECT_EQ(run.exit_code, 2) << bad;
+    // One line naming the tool, the option's problem and where to look.
+    EXPECT_EQ(run.err.rfind("olc_check: ", 0), 0u) << bad << ": " << run.err;
+    EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << bad << ": not one line: " << run.err;
+    EXPECT_NE(run.err.find("(see --help)"), std::string::npos) << bad << ": " << run.err;
+  }
 }
 
 // Standard input as "-", limits as flags, and a report that cannot be written.
