@@ -6,13 +6,15 @@ include(GoogleTest)
 add_compile_options($<$<CONFIG:Release>:-O1>)
 set(OLC_TEST_UNITY_BATCH 8 CACHE STRING "Suite files per unity translation unit (OLC_UNITY_BUILD; 0: a whole folder)")
 
-# One GoogleTest executable per tests/ folder (test_mdp, test_solvers, ...):
-# linking one executable per suite file dominated the build. Each suite file
-# keeps its own ctest entries and labels: its tests are discovered through a
-# GoogleTest filter on the suites it defines.
+# One GoogleTest executable per tests/ folder (test_mdp, test_solvers, ...),
+# so that a folder's suite files can share unity translation units and one
+# precompiled header. Each suite file keeps its own ctest entries and labels:
+# its tests are discovered through a GoogleTest filter on the suites it
+# defines.
 #
 # olc_test_target(VAR SOURCE): adds SOURCE (tests/FOLDER/...) to its folder's
-# executable, created on first use, and sets VAR to that target's name.
+# executable, created on first use, sets VAR to that target's name and
+# VAR_filter to SOURCE's filter.
 function(olc_test_target var source)
   string(REGEX REPLACE "/.*" "" folder "${source}")
   set(target test_${folder})
@@ -53,6 +55,7 @@ function(olc_test_target var source)
   get_filename_component(stem ${source} NAME_WE)
   file(APPEND ${CMAKE_CURRENT_BINARY_DIR}/suite_files.tsv "${stem}\t${target}\t${filter}\n")
   set(${var} ${target} PARENT_SCOPE)
+  set(${var}_filter "${filter}" PARENT_SCOPE)
 endfunction()
 
 # olc_suite_filter(VAR SOURCE): a GoogleTest filter selecting exactly the test
@@ -77,12 +80,11 @@ endfunction()
 # labelled (ctest -L LABEL runs one result alone).
 function(olc_test source)
   olc_test_target(target ${source})
-  olc_suite_filter(filter ${source})
   # gtest_discover_tests (CMake 3.25) cannot pass a list of labels, so several
   # labels become one "a,b" label; ctest -L takes a regular expression, so
   # ctest -L a and ctest -L b both select it.
   string(REPLACE ";" "," labels "${ARGN}")
-  gtest_discover_tests(${target} TEST_FILTER "${filter}" PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${target} TEST_FILTER "${target_filter}" PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/suite_files.tsv "")

@@ -8,5 +8,4 @@ target_compile_definitions(${target} PRIVATE OLC_SWEEP_BINARY="$<TARGET_FILE:olc
 add_dependencies(${target} olc_sweep)
 add_test(NAME olc_sweep_all COMMAND olc_sweep --all --out ${olc_sweep_all_dir} --quiet)
 set_tests_properties(olc_sweep_all PROPERTIES FIXTURES_SETUP olc_sweep_all LABELS reports TIMEOUT 600)
-olc_suite_filter(filter reports/test_sweep.cpp)
-gtest_discover_tests(${target} TEST_FILTER "${filter}" PROPERTIES LABELS reports FIXTURES_REQUIRED olc_sweep_all DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(${target} TEST_FILTER "${target_filter}" PROPERTIES LABELS reports FIXTURES_REQUIRED olc_sweep_all DISCOVERY_TIMEOUT 60)
