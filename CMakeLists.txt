@@ -9,6 +9,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# Release at -O2, not CMake's -O3: on the 2-core reference machine the kernel
+# compiles in about 20% less CPU time and the test suite runs as fast
+# (docs/performance.md). A Release flag set other than CMake's default stays.
+if(CMAKE_CXX_FLAGS_RELEASE STREQUAL "-O3 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags used by the CXX compiler during RELEASE builds." FORCE)
+endif()
 
 # BUILD_TESTING=OFF builds the tools and libraries only and needs no
 # GoogleTest (scripts/bootstrap.sh tools); ON adds tests/ and bench/.
@@ -113,14 +119,15 @@ if(OLC_PRECOMPILED_HEADERS)
   endforeach()
 endif()
 
-# A build made once (the README's first command) compiles each library as a
-# few unity translation units: the headers and the templates its files share
-# are then compiled once per batch, not once per file (about 40% less CPU,
-# docs/performance.md). Off by default, so that an edit recompiles one file.
-option(OLC_UNITY_BUILD "Compile each library as a few unity translation units" OFF)
+# A build made once (the README's first command) compiles each library, and
+# olc_check, as one unity translation unit: the headers and the templates its
+# files share are then compiled once per target, not once per file (about 40%
+# less CPU, docs/performance.md). Off by default, so that an edit recompiles
+# one file.
+option(OLC_UNITY_BUILD "Compile each library as one unity translation unit" OFF)
 if(OLC_UNITY_BUILD)
-  set_target_properties(olc_mdp olc_solvers olc_properties olc_importers olc_reports
-                        PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  set_target_properties(olc_mdp olc_solvers olc_properties olc_importers olc_reports olc_check
+                        PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   # Alone, as above: it needs its own diagnostic pragmas.
   set_source_files_properties(mdp/scalar.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()

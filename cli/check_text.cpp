@@ -9,7 +9,9 @@
 
 namespace olc {
 
-namespace {
+// Named, not anonymous: report_text's lambdas capture Show, and olc_check
+// compiles this file in one unity unit with cli/olc_check.cpp (-Wsubobject-linkage).
+namespace check_text_detail {
 
 // x rounded to `digits` significant decimal digits ("0.33333333", "1.25e-12");
 // *exact says whether the text is x itself.
@@ -118,7 +120,9 @@ void panel_text(std::ostringstream& text, const ResultRow<S>& row, Name name, co
   if (!row.note.empty()) text << "    note: " << row.note << "\n";
 }
 
-}  // namespace
+}  // namespace check_text_detail
+
+using namespace check_text_detail;
 
 // The state indices --states names (all states when it is empty; else the
 // data's start states on a large instance), in the whole instance; without

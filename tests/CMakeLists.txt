@@ -4,7 +4,7 @@ include(GoogleTest)
 # libraries: at -O1 a suite compiles in 55-65% of the CPU time of -O3 and runs
 # as fast (measured on test_thm_optvar, test_thm_compare, test_reference).
 add_compile_options($<$<CONFIG:Release>:-O1>)
-set(OLC_TEST_UNITY_BATCH 8 CACHE STRING "Suite files per unity translation unit (OLC_UNITY_BUILD; 0: a whole folder)")
+set(OLC_TEST_UNITY_BATCH 0 CACHE STRING "Suite files per unity translation unit (OLC_UNITY_BUILD; 0: a whole folder)")
 
 # One GoogleTest executable per tests/ folder (test_mdp, test_solvers, ...),
 # so that a folder's suite files can share unity translation units and one
@@ -35,10 +35,10 @@ function(olc_test_target var source)
         target_precompile_headers(${target} REUSE_FROM ${first})
       endif()
     endif()
-    # A one-shot build (OLC_UNITY_BUILD) compiles a folder's suite files a
-    # few at a time as unity translation units. So that their names never
-    # meet, each suite file keeps its helpers and tests in a namespace named
-    # after the file (OLC_TEST_UNITY_BATCH=0, one unit per folder, checks it).
+    # A one-shot build (OLC_UNITY_BUILD) compiles a folder's suite files as
+    # one unity translation unit (OLC_TEST_UNITY_BATCH=0; N: N files per
+    # unit). So that their names never meet, each suite file keeps its
+    # helpers and tests in a namespace named after the file.
     if(OLC_UNITY_BUILD)
       set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${OLC_TEST_UNITY_BATCH})
     endif()
