@@ -18,6 +18,7 @@ std::vector<ResultRow<S>> theorem_panel(const Analysis<S>& a) {
 template <class S>
 Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions& options) {
   auto a = compute_facts(instance, options);
+  evaluate_tie_breaks(a, options);  // before the panel: a tie-break that does not exist removes V+_ac
   a.theorems = theorem_panel(a);
   return a;
 }

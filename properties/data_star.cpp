@@ -76,12 +76,17 @@ std::optional<std::string> not_optimal_witness(const Mdp<S>& mdp, const DataDist
 
 template <class S>
 std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
-                                             const DataDistribution<S>& star, int h) {
+                                             const DataDistribution<S>& star, int h,
+                                             const std::map<int, std::vector<ChunkEntry<S>>>* data_chunks) {
   auto starts = start_distribution(data);
   for (int s : support_states(star)) {
     std::set<std::vector<int>> have;  // ordered: the chunks with a given prefix are adjacent
-    if (starts.count(s))
-      for_each_supported_chunk(mdp, data, s, h, [&](const ChunkLeaf<S>& leaf) { have.insert(leaf.actions); });
+    if (starts.count(s)) {
+      if (data_chunks && data_chunks->count(s))
+        for (const auto& entry : data_chunks->at(s)) have.insert(entry.actions);
+      else
+        for_each_supported_chunk(mdp, data, s, h, [&](const ChunkLeaf<S>& leaf) { have.insert(leaf.actions); });
+    }
     std::optional<std::string> gap;
     for_each_supported_chunk(mdp, star, s, h, [&](const ChunkLeaf<S>& leaf) {
       if (gap) return;

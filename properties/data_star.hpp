@@ -10,6 +10,7 @@
 
 #include "mdp/chunk_tree.hpp"
 #include "properties/verdict.hpp"
+#include "solvers/chunk_values.hpp"
 #include "solvers/optimal.hpp"
 
 namespace olc {
@@ -51,10 +52,13 @@ std::optional<std::string> not_optimal_witness(const Mdp<S>& mdp, const DataDist
                                                const OptimalValues<S>& opt);
 
 // supp(P_D(s_t, a_{t:t+h})) contains supp(P_D*(s_t, a_{t:t+h})) (thm:suboptact).
-// Returns the first (s_t, chunk) of D* that D lacks, or nullopt.
+// Returns the first (s_t, chunk) of D* that D lacks, or nullopt. D's chunks
+// are enumerated unless `data_chunks` lists them (chunked_fixed_point's
+// ChunkedFixedPoint::chunks for the same D and h): one walk of D less.
 template <class S>
 std::optional<std::string> chunk_support_gap(const Mdp<S>& mdp, const DataDistribution<S>& data,
-                                             const DataDistribution<S>& star, int h);
+                                             const DataDistribution<S>& star, int h,
+                                             const std::map<int, std::vector<ChunkEntry<S>>>* data_chunks = nullptr);
 
 // supp(P_D*(s_t)) contains every s_{t+h} of D*'s own segments that is not
 // terminal, the hypothesis corollary:vb and thm:suboptact need
@@ -94,8 +98,9 @@ std::optional<int> star_coverage_gap(const Mdp<S>& mdp, const DataDistribution<S
                                                          int length, const OptimalValues<S>& opt);                    \
   PREFIX template std::optional<std::string> not_optimal_witness<S>(                                                  \
       const Mdp<S>& mdp, const DataDistribution<S>& data, int length, const OptimalValues<S>& opt);                   \
-  PREFIX template std::optional<std::string> chunk_support_gap<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, \
-                                                                  const DataDistribution<S>& star, int h);            \
+  PREFIX template std::optional<std::string> chunk_support_gap<S>(                                                    \
+      const Mdp<S>& mdp, const DataDistribution<S>& data, const DataDistribution<S>& star, int h,                     \
+      const std::map<int, std::vector<ChunkEntry<S>>>* data_chunks);                                                  \
   PREFIX template std::optional<std::string> star_closure_gap<S>(const Mdp<S>& mdp, const DataDistribution<S>& star,  \
                                                                  int h);                                              \
   PREFIX template std::optional<std::string> state_support_gap<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, \

@@ -103,26 +103,15 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
     a.not_evaluated.emplace("V+_n", a.not_evaluated.at("Vhat+_n"));
   if (options.chunks) {
     a.have_chunks = true;
-    attempt(a, "chunk_support",
-            [&] { a.chunk_support_gap = chunk_support_gap(mdp, instance.data, a.data_star.data, h); });
     const bool fixed_point = attempt(
         a, "Vhat+_ac", [&] { a.fixed_point = chunked_fixed_point(mdp, instance.data, h, options.limits.max_chunks); });
+    // After the fixed point, whose chunk lists spare a walk of D.
+    attempt(a, "chunk_support", [&] {
+      a.chunk_support_gap =
+          chunk_support_gap(mdp, instance.data, a.data_star.data, h, fixed_point ? &a.fixed_point.chunks : nullptr);
+    });
     if (fixed_point) {
-      attempt(a, "V+_ac", [&] {
-        a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best, h, max_nodes);
-        int tie_breaks = 0;
-        for (const auto& [s, ties] : a.fixed_point.best) {
-          if (ties.size() < 2 || a.v_plus_ac.exact_at(s)) continue;  // one value whatever the tie-break
-          for (const auto& chunk : ties) {
-            if (++tie_breaks > options.limits.max_tie_breaks) break;
-            auto choices = a.fixed_point.best;
-            choices[s] = {chunk};
-            auto value = chunk_policy_value(mdp, choices, h, max_nodes);
-            a.v_plus_ac_by_tie[s].push_back(
-                {chunk, {value.lo[static_cast<std::size_t>(s)], value.hi[static_cast<std::size_t>(s)]}});
-          }
-        }
-      });
+      attempt(a, "V+_ac", [&] { a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best, h, max_nodes); });
       a.v_bullet = closed_loop_value(mdp, first_actions(a.fixed_point.best));
     } else {
       for (const char* q : {"V+_ac", "V-bullet"}) a.not_evaluated.emplace(q, a.not_evaluated.at("Vhat+_ac"));
@@ -142,6 +131,28 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   run_control().begin("theta_h (def:ss)");
   a.shortcuts = stochastic_shortcuts(mdp, h, a.optimal.V, true);
   return a;
+}
+
+template <class S>
+void evaluate_tie_breaks(Analysis<S>& a, const AnalysisOptions& options) {
+  if (!a.have_chunks || !a.has("Vhat+_ac") || !a.has("V+_ac")) return;
+  const auto& mdp = a.instance->mdp;
+  const int h = a.instance->h;
+  const std::uint64_t max_nodes = options.limits.max_prefix_nodes();
+  attempt(a, "V+_ac", [&] {
+    int tie_breaks = 0;
+    for (const auto& [s, ties] : a.fixed_point.best) {
+      if (ties.size() < 2 || a.v_plus_ac.exact_at(s)) continue;  // one value whatever the tie-break
+      for (const auto& chunk : ties) {
+        if (++tie_breaks > options.limits.max_tie_breaks) break;
+        auto choices = a.fixed_point.best;
+        choices[s] = {chunk};
+        auto value = chunk_policy_value(mdp, choices, h, max_nodes);
+        a.v_plus_ac_by_tie[s].push_back(
+            {chunk, {value.lo[static_cast<std::size_t>(s)], value.hi[static_cast<std::size_t>(s)]}});
+      }
+    }
+  });
 }
 
 OLC_FOR_EACH_SCALAR(OLC_FACTS_INSTANTIATIONS, )

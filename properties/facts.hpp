@@ -95,7 +95,9 @@ struct Analysis {
   ExecutedValue<S> v_plus_ac, v_bullet;
   // Where pi+_ac ties at s: V+_ac(s) when s plays each tied chunk (the other
   // states still free among their ties), as [lo, hi]; at most
-  // Limits::max_tie_breaks evaluations in all.
+  // Limits::max_tie_breaks evaluations in all. Only the report shows them:
+  // evaluate_tie_breaks fills them (analyse_instance calls it), compute_facts
+  // leaves them empty.
   std::map<int, std::vector<std::pair<std::vector<int>, ValueRange<S>>>> v_plus_ac_by_tie;
   OptimalChunkValues<S> v_star_ac;
   NStepFixedPoint<S> nstep;
@@ -139,11 +141,17 @@ bool attempt(Analysis<S>& a, const char* quantity, Stage stage) {
 template <class S>
 Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& options = {});
 
+// Fills a.v_plus_ac_by_tie (V+_ac per tied chunk of pi+_ac); a tie-break that
+// does not exist marks V+_ac not evaluated, as V+_ac itself would.
+template <class S>
+void evaluate_tie_breaks(Analysis<S>& a, const AnalysisOptions& options = {});
+
 // Compiled once per scalar in properties/facts.cpp.
 #define OLC_FACTS_INSTANTIATIONS(PREFIX, S)                                                                  \
   PREFIX template RewardScale<S> reward_scale<S>(const Mdp<S>& mdp);                                         \
   PREFIX template ErrorModel<S> error_model<S>(const Instance<S>& instance, std::uint64_t supported_chunks); \
-  PREFIX template Analysis<S> compute_facts<S>(const Instance<S>& instance, const AnalysisOptions& options);
+  PREFIX template Analysis<S> compute_facts<S>(const Instance<S>& instance, const AnalysisOptions& options); \
+  PREFIX template void evaluate_tie_breaks<S>(Analysis<S> & a, const AnalysisOptions& options);
 OLC_FOR_EACH_SCALAR(OLC_FACTS_INSTANTIATIONS, extern)
 
 }  // namespace olc

@@ -32,13 +32,13 @@ Result evaluate(const Instance<R>& instance, const DataDistribution<R>& star, co
                 const std::string& what) {
   Result out;
   const auto with_data_star = with_star(instance, star);
-  const auto hyp = results::thm_suboptact_hypotheses(chunked_facts(with_data_star));
+  const auto a = chunked_facts(with_data_star);
+  const auto hyp = results::thm_suboptact_hypotheses(a);
   if (!hold(hyp)) return out;
   out.in_scope = true;
   out.eps = hyp.eps;
   const auto& mdp = instance.mdp;
-  auto fp = chunked_fixed_point(mdp, instance.data, instance.h);
-  auto vplus = chunk_policy_value(mdp, fp.best);
+  const auto& vplus = a.v_plus_ac;
   const R bound = bounds::suboptact(mdp.gamma, instance.h, hyp.eps);
   for (int s : support_states(star)) {
     const R gap = opt.V[static_cast<std::size_t>(s)] - vplus.lo[static_cast<std::size_t>(s)];
@@ -172,6 +172,28 @@ TEST(Suboptact, PerturbedConstruction) {
   std::cout << "[thm:suboptact] perturbed construction: " << in_scope << " of 200 in scope, largest ratio " << best
             << "\n";
   EXPECT_GT(in_scope, 100);
+}
+
+// The chunk-support hypothesis read from the fixed point's chunk lists (as
+// compute_facts does) is the one found by walking D's chunks: the same gap,
+// word for word, or none, on steered instances with and without gaps.
+TEST(Suboptact, ChunkSupportFromTheFixedPointEqualsTheWalk) {
+  int gaps = 0, none = 0;
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    auto x = steered_instance(seed, options_for(seed));
+    const auto& in = x.instance;
+    const auto fp = chunked_fixed_point(in.mdp, in.data, in.h);
+    ASSERT_FALSE(fp.chunks.empty());
+    // D* as steered, and D itself (no gap: the lists cover every start of D).
+    for (const DataDistribution<R>* star : std::initializer_list<const DataDistribution<R>*>{&x.star, &in.data}) {
+      const auto walked = chunk_support_gap(in.mdp, in.data, *star, in.h);
+      EXPECT_EQ(chunk_support_gap(in.mdp, in.data, *star, in.h, &fp.chunks), walked) << "seed " << seed;
+      ++(walked ? gaps : none);
+    }
+  }
+  std::cout << "[thm:suboptact] chunk support from the fixed point: " << gaps << " gaps, " << none << " without\n";
+  EXPECT_GE(gaps, 10);
+  EXPECT_GE(none, 300);
 }
 
 // On the construction itself the ratio approaches 1 as c1, c2 -> 0.
