@@ -47,9 +47,9 @@ Result evaluate(const Instance<R>& instance, const DataDistribution<R>& star, co
   const int h = instance.h, n = instance.n;
   if (a.state_support_gap) return out;
   out.stated_scope = true;
-  auto fp = chunked_fixed_point(mdp, instance.data, h);
-  auto vplus = chunk_policy_value(mdp, fp.best);
-  auto nstep = nstep_fixed_point(mdp, instance.data, n);
+  if (auto missing = a.missing({"Vhat+_n"})) throw std::runtime_error(what + ": not evaluated: " + *missing);
+  const auto& vplus = a.v_plus_ac;
+  const auto& nstep = a.nstep;
   const R dn = delta_n(mdp, instance.data, n, opt);
   out.positive_delta = dn > 0;
   // Two independent computations of def:suboptdata agree, and the module's delta_n is it.

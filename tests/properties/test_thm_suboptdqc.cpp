@@ -38,13 +38,13 @@ Result evaluate(const Instance<R>& instance, const DataDistribution<R>& star, co
                 const std::string& what) {
   Result out;
   const auto with_data_star = with_star(instance, star);
-  const auto hyp = results::thm_suboptdqc_hypotheses(chunked_facts(with_data_star));
+  const auto a = chunked_facts(with_data_star);
+  const auto hyp = results::thm_suboptdqc_hypotheses(a);
   if (!hold(hyp.suboptact)) return out;
   out.suboptact_scope = true;
   out.in_scope = hold(hyp);
   const auto& mdp = instance.mdp;
-  auto fp = chunked_fixed_point(mdp, instance.data, instance.h);
-  auto bullet = closed_loop_value(mdp, first_actions(fp.best));
+  const auto& bullet = a.v_bullet;
   const R bound = bounds::suboptdqc(mdp.gamma, instance.h, hyp.suboptact.eps);
   for (int s : support_states(star)) {
     const R gap = opt.V[static_cast<std::size_t>(s)] - bullet.lo[static_cast<std::size_t>(s)];

@@ -35,12 +35,14 @@ Instance<S> with_star(Instance<S> instance, const DataDistribution<S>& star) {
 }
 
 // compute_facts on `instance` (which must outlive the analysis), with every
-// quantity the chunked results' hypotheses read: a missing one (a quantity that
-// does not exist on the instance) fails the suite instead of reading defaults.
+// quantity the chunked results' hypotheses and the suites' gaps read (V+_ac
+// and V-bullet are the analysis's, not computed again): a missing one (a
+// quantity that does not exist on the instance) fails the suite instead of
+// reading defaults.
 template <class S>
 Analysis<S> chunked_facts(const Instance<S>& instance) {
   auto a = compute_facts(instance);
-  if (auto missing = a.missing({"olc", "olc_star", "chunk_support", "Vhat+_ac", "V-bullet"}))
+  if (auto missing = a.missing({"olc", "olc_star", "chunk_support", "Vhat+_ac", "V+_ac", "V-bullet"}))
     throw std::runtime_error("not evaluated: " + *missing);
   return a;
 }
