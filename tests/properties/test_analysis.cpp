@@ -115,6 +115,11 @@ TEST(TheoremPanel, ValueOfEachTieBreakWhenTheyDiffer) {
   EXPECT_EQ(by_tie[0].second.hi, Rational(45, 19));
   EXPECT_EQ(by_tie[1].second.lo, Rational(45, 38));
   EXPECT_EQ(by_tie[1].second.hi, Rational(45, 38));
+  // Only the report's analysis evaluates the tie-breaks; the facts alone have the same V+_ac.
+  const auto facts = compute_facts(instance);
+  EXPECT_TRUE(facts.v_plus_ac_by_tie.empty());
+  EXPECT_EQ(facts.v_plus_ac.lo[0], a.v_plus_ac.lo[0]);
+  EXPECT_EQ(facts.v_plus_ac.hi[0], a.v_plus_ac.hi[0]);
 }
 
 }  // namespace test_analysis
