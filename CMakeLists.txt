@@ -119,15 +119,17 @@ if(OLC_PRECOMPILED_HEADERS)
   endforeach()
 endif()
 
-# A build made once (the README's first command) compiles each library, and
-# olc_check, as one unity translation unit: the headers and the templates its
-# files share are then compiled once per target, not once per file (about 40%
-# less CPU, docs/performance.md). Off by default, so that an edit recompiles
+# A build made once (the README's first command) compiles each library as a
+# few unity translation units: the headers and the templates its files share
+# are then compiled once per batch, not once per file (about 40% less CPU,
+# docs/performance.md). Batches of 8 keep olc_properties in three units that
+# compile in parallel on the way to olc_check (one unit of 23 files would be
+# the check build's longest job). Off by default, so that an edit recompiles
 # one file.
-option(OLC_UNITY_BUILD "Compile each library as one unity translation unit" OFF)
+option(OLC_UNITY_BUILD "Compile each library as a few unity translation units" OFF)
 if(OLC_UNITY_BUILD)
-  set_target_properties(olc_mdp olc_solvers olc_properties olc_importers olc_reports olc_check
-                        PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  set_target_properties(olc_mdp olc_solvers olc_properties olc_importers olc_reports
+                        PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   # Alone, as above: it needs its own diagnostic pragmas.
   set_source_files_properties(mdp/scalar.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()

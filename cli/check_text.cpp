@@ -9,9 +9,7 @@
 
 namespace olc {
 
-// Named, not anonymous: report_text's lambdas capture Show, and olc_check
-// compiles this file in one unity unit with cli/olc_check.cpp (-Wsubobject-linkage).
-namespace check_text_detail {
+namespace {
 
 // x rounded to `digits` significant decimal digits ("0.33333333", "1.25e-12");
 // *exact says whether the text is x itself.
@@ -120,9 +118,7 @@ void panel_text(std::ostringstream& text, const ResultRow<S>& row, Name name, co
   if (!row.note.empty()) text << "    note: " << row.note << "\n";
 }
 
-}  // namespace check_text_detail
-
-using namespace check_text_detail;
+}  // namespace
 
 // The state indices --states names (all states when it is empty; else the
 // data's start states on a large instance), in the whole instance; without
