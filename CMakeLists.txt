@@ -122,14 +122,16 @@ endif()
 # A build made once (the README's first command) compiles each library as a
 # few unity translation units: the headers and the templates its files share
 # are then compiled once per batch, not once per file (about 40% less CPU,
-# docs/performance.md). Batches of 8 keep olc_properties in three units that
-# compile in parallel on the way to olc_check (one unit of 23 files would be
-# the check build's longest job). Off by default, so that an edit recompiles
+# docs/performance.md). Batches of 8 (OLC_UNITY_BATCH) keep olc_properties in
+# three units that compile in parallel on the way to olc_check, the quickest
+# first result; 0, one unit per library, is the least CPU for a whole build
+# (scripts/bootstrap.sh tests). Off by default, so that an edit recompiles
 # one file.
 option(OLC_UNITY_BUILD "Compile each library as a few unity translation units" OFF)
+set(OLC_UNITY_BATCH 8 CACHE STRING "Library files per unity translation unit (OLC_UNITY_BUILD; 0: a whole library)")
 if(OLC_UNITY_BUILD)
   set_target_properties(olc_mdp olc_solvers olc_properties olc_importers olc_reports
-                        PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+                        PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${OLC_UNITY_BATCH})
   # Alone, as above: it needs its own diagnostic pragmas.
   set_source_files_properties(mdp/scalar.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()

@@ -3,11 +3,13 @@
 # and builds it in ./build. Run as root on Debian 12 (or with sudo available).
 #
 #   scripts/bootstrap.sh check   olc_check only: the quickest way to a first result
-#                                (BUILD_TESTING=OFF, no GoogleTest needed, OLC_UNITY_BUILD=ON)
+#                                (BUILD_TESTING=OFF, no GoogleTest needed, OLC_UNITY_BUILD=ON,
+#                                libraries in unity batches of 8 that compile in parallel)
 #   scripts/bootstrap.sh tools   every tool: olc_check, olc_sweep, olc_import, olc_search
-#                                (BUILD_TESTING=OFF, OLC_UNITY_BUILD=ON)
+#                                (BUILD_TESTING=OFF, OLC_UNITY_BUILD=ON, batches of 8)
 #   scripts/bootstrap.sh tests   everything, with the test suites (BUILD_TESTING=ON,
-#                                OLC_UNITY_BUILD=ON, the suites too); the default
+#                                OLC_UNITY_BUILD=ON, one unit per library and per
+#                                test folder: the least CPU); the default
 #                                when no mode is given. For edit-compile cycles
 #                                configure with -DOLC_UNITY_BUILD=OFF instead: an
 #                                edit then recompiles one file, not its batch
@@ -22,9 +24,9 @@ cd "$(dirname "$0")/.."
 mode="${1:-tests}"
 targets=()
 case "$mode" in
-  check) testing=OFF unity=ON targets=(--target olc_check) ;;
-  tools) testing=OFF unity=ON ;;
-  tests) testing=ON unity=ON ;;
+  check) testing=OFF unity=ON batch=8 targets=(--target olc_check) ;;
+  tools) testing=OFF unity=ON batch=8 ;;
+  tests) testing=ON unity=ON batch=0 ;;
   *)
     echo "usage: $0 [check|tools|tests]" >&2
     exit 2
@@ -48,5 +50,5 @@ fi
 generator=()
 [ -f build/CMakeCache.txt ] || generator=(-G Ninja)
 cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING="$testing" \
-  -DOLC_UNITY_BUILD="$unity" >&2
+  -DOLC_UNITY_BUILD="$unity" -DOLC_UNITY_BATCH="$batch" >&2
 cmake --build build "${targets[@]}" -j "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}" >&2
