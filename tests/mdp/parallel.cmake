@@ -1,0 +1,2 @@
+# parallel_map: order, exceptions, the worker pool, nesting, fork.
+olc_test(mdp/test_parallel.cpp mdp)
