@@ -113,8 +113,10 @@ struct ChunkWalker {
       if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
         for (const auto& [x, p] : f.forward)
           for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
-            if (a == action && q != S(0))
-              for (const auto& t : mdp.next(x, a)) add_to(g.forward, t.next, p * q * t.probability);
+            if (a == action && q != S(0)) {
+              const S pq = p * q;
+              for (const auto& t : mdp.next(x, a)) add_to(g.forward, t.next, pq * t.probability);
+            }
         if (g.forward.empty()) continue;
       } else {  // open-loop chunks or segments: keep those that play `action` at step k
         for (int i : f.members)
@@ -179,8 +181,8 @@ struct ChunkWalker {
               if (it != beta.end()) sum += t.probability * it->second;
             }
             if (sum == S(0)) continue;
-            previous[x] = q * sum;
-            add_to(leaf.joint[static_cast<std::size_t>(k)], x, f.lambda * p * q * sum);
+            S& beta_x = previous[x] = q * sum;
+            add_to(leaf.joint[static_cast<std::size_t>(k)], x, f.lambda * p * beta_x);
           }
           beta = std::move(previous);
         }

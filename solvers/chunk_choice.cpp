@@ -82,29 +82,32 @@ ChunkChoiceSolution<S> solve_chunk_choice(const Mdp<S>& mdp, int h, const std::v
         throw ChunkLimitError(std::string(what) + ": the chunk search visited more than " + std::to_string(max_nodes) +
                               " prefixes");
       const int k = static_cast<int>(node.prefix.size());
+      // The discount multiplies each sum once, not each term (exact
+      // arithmetic pays a gcd per product).
+      auto discounted = [&](const std::vector<S>& terminal) {
+        S sum(0);
+        for (const auto& [x, p] : node.law) sum += p * terminal[static_cast<std::size_t>(x)];
+        return node.reward + node.discount * sum;
+      };
       if (k == h) {
-        S v = node.reward;
-        for (const auto& [x, p] : node.law) v += node.discount * p * out.value[static_cast<std::size_t>(x)];
+        S v = discounted(out.value);
         if ((any && !found) || better(v, incumbent)) incumbent = v, found = node.prefix;
         continue;
       }
-      S bound = node.reward;
-      for (const auto& [x, p] : node.law)
-        bound += node.discount * p * U[static_cast<std::size_t>(h - k)][static_cast<std::size_t>(x)];
+      S bound = discounted(U[static_cast<std::size_t>(h - k)]);
       if (!(any && !found) && !better(bound, incumbent)) continue;
       // Children pushed in reverse so that action 0 is explored first.
       for (int a = mdp.num_actions() - 1; a >= 0; --a) {
-        Node child{{}, node.reward, node.discount * mdp.gamma, node.prefix};
         bool executable = true;
+        for (const auto& [x, p] : node.law) executable = executable && mdp.available(x, a);
+        if (!executable) continue;
+        Node child{{}, {}, node.discount * mdp.gamma, node.prefix};
+        S reward(0);
         for (const auto& [x, p] : node.law) {
-          if (!mdp.available(x, a)) {
-            executable = false;
-            break;
-          }
-          child.reward += node.discount * p * mdp.reward(x, a);
+          if (mdp.reward(x, a) != S(0)) reward += p * mdp.reward(x, a);
           for (const auto& t : mdp.next(x, a)) child.law[t.next] += p * t.probability;
         }
-        if (!executable) continue;
+        child.reward = node.reward + node.discount * reward;
         child.prefix.push_back(a);
         stack.push_back(std::move(child));
       }
