@@ -2,12 +2,16 @@
 // transitions is unavailable there (docs/input-format.md, as in PRISM and Storm).
 #pragma once
 
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "mdp/scalar.hpp"
 #include "mdp/text.hpp"
 
 namespace olc {
@@ -48,6 +52,17 @@ struct Transition {
   S probability;
 };
 
+// How far a floating model's numbers lie from the exact input they were
+// converted from (docs/verdicts.md, "Input rounding"). All zero, and no exact
+// gamma, when the model is its own exact data (exact mode, or a model built
+// in floating point).
+template <class S>
+struct InputRounding {
+  std::optional<Rational> gamma;  // the input's gamma when Mdp::gamma rounds it
+  S reward{0};                    // max over (s, a) of |r - r_input|
+  S transition{0};                // max over (s, a) of sum over s' of |T - T_input|
+};
+
 template <class S>
 struct Mdp {
   std::vector<std::string> state_names, action_names;
@@ -59,6 +74,9 @@ struct Mdp {
   // every action, and covered by definition (their value is 0 whatever the
   // data says). Empty: none.
   std::vector<char> terminal;
+  InputRounding<S> rounding;
+  // The exact gamma the model stands for: the input's, or gamma's own value.
+  Rational exact_gamma() const { return rounding.gamma ? *rounding.gamma : exact_rational(gamma); }
   bool is_terminal(int state) const { return !terminal.empty() && terminal[static_cast<std::size_t>(state)] != 0; }
 
   int num_states() const { return static_cast<int>(state_names.size()); }
@@ -120,6 +138,23 @@ Mdp<To> convert_mdp(const Mdp<From>& in, Convert convert) {
   out.transitions.resize(in.transitions.size());
   for (std::size_t i = 0; i < in.transitions.size(); ++i)
     for (const auto& t : in.transitions[i]) out.transitions[i].push_back({t.next, convert(t.probability)});
+  if constexpr (std::is_same_v<From, Rational> && !ScalarTraits<To>::exact) {
+    // Measured exactly, once: what every floating error bound starts from.
+    Rational reward(0), transition(0);
+    for (std::size_t i = 0; i < in.rewards.size(); ++i)
+      reward = std::max(reward, abs_value(exact_rational(out.rewards[i]) - in.rewards[i]));
+    for (std::size_t i = 0; i < in.transitions.size(); ++i) {
+      Rational row(0);
+      for (std::size_t k = 0; k < in.transitions[i].size(); ++k)
+        row += abs_value(exact_rational(out.transitions[i][k].probability) - in.transitions[i][k].probability);
+      transition = std::max(transition, row);
+    }
+    if (exact_rational(out.gamma) != in.gamma) out.rounding.gamma = in.gamma;
+    out.rounding.reward = round_up<To>(reward);
+    out.rounding.transition = round_up<To>(transition);
+  } else if constexpr (std::is_same_v<From, To>) {
+    out.rounding = in.rounding;
+  }
   return out;
 }
 

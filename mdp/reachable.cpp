@@ -108,6 +108,7 @@ Instance<S> induced_instance(const Instance<S>& instance, const std::vector<int>
   std::vector<std::string> names;
   for (int s : kept) names.push_back(mdp.state_names[static_cast<std::size_t>(s)]);
   out.mdp = make_mdp<S>(std::move(names), mdp.action_names, mdp.gamma);
+  out.mdp.rounding = mdp.rounding;  // a bound over the kept rows too
   if (!mdp.terminal.empty())
     for (int s : kept) out.mdp.terminal.push_back(mdp.terminal[static_cast<std::size_t>(s)]);
   for (std::size_t i = 0; i < kept.size(); ++i)

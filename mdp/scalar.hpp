@@ -121,6 +121,37 @@ inline double to_double(const Rational& x) { return x.convert_to<double>(); }
 inline double to_double(const Mpfr& x) { return x.convert_to<double>(); }
 inline double to_double(double x) { return x; }
 
+// The exact value of a scalar (every double and MPFR float is a dyadic
+// rational): what the enclosures of docs/verdicts.md compute with.
+inline Rational exact_rational(const Rational& x) { return x; }
+inline Rational exact_rational(double x) { return Rational(x); }
+inline Rational exact_rational(const Mpfr& x) {
+  Rational q;
+  mpfr_get_q(q.backend().data(), x.backend().data());
+  return q;
+}
+
+// The least scalar not below q (outward rounding of an enclosure's end or of
+// an error bound; exact for rationals).
+template <class S>
+S round_up(const Rational& q);
+template <>
+inline Rational round_up<Rational>(const Rational& q) {
+  return q;
+}
+template <>
+inline double round_up<double>(const Rational& q) {
+  double d = q.convert_to<double>();
+  if (Rational(d) < q) d = std::nextafter(d, HUGE_VAL);
+  return d;
+}
+template <>
+inline Mpfr round_up<Mpfr>(const Rational& q) {
+  Mpfr x;
+  mpfr_set_q(x.backend().data(), q.backend().data(), MPFR_RNDU);
+  return x;
+}
+
 inline Rational abs_value(const Rational& x) { return boost::multiprecision::abs(x); }
 inline Mpfr abs_value(const Mpfr& x) { return boost::multiprecision::abs(x); }
 inline double abs_value(double x) { return std::fabs(x); }

@@ -309,23 +309,6 @@ AlgorithmModel<To> convert_model(const AlgorithmModel<From>& in, Convert convert
 
 }  // namespace detail
 
-// Every double and MPFR number is a rational: its exact value.
-inline Rational exact_rational(double x) { return Rational(x); }
-inline Rational exact_rational(const Rational& x) { return x; }
-inline Rational exact_rational(const Mpfr& x) {
-  mpz_t mantissa;
-  mpz_init(mantissa);
-  const mpfr_exp_t exponent = mpfr_get_z_2exp(mantissa, x.backend().data());
-  Rational out;
-  mpq_set_z(out.backend().data(), mantissa);
-  mpz_clear(mantissa);
-  if (exponent >= 0)
-    mpq_mul_2exp(out.backend().data(), out.backend().data(), static_cast<mp_bitcnt_t>(exponent));
-  else
-    mpq_div_2exp(out.backend().data(), out.backend().data(), static_cast<mp_bitcnt_t>(-exponent));
-  return out;
-}
-
 template <class S>
 struct AlgorithmFixedPoint {
   AlgorithmModel<S> model;
