@@ -4,6 +4,7 @@
 // that the error bound cannot decide is "undecided", never a guess.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,13 +32,14 @@ inline Truth truth_and(Truth a, Truth b) {
   return Truth::yes;
 }
 
-// Is x <= y, when the computed difference x - y is within `error` of the exact
-// one? Exact mode (error 0): the exact order, equality included.
+// Is x <= y, when x - y is within `error` of the exact difference? Exact
+// mode (error 0): the exact order, equality included. In the floating modes
+// the difference is taken exactly, so the comparison adds no rounding.
 template <class S>
 Truth at_most(const S& x, const S& y, const S& error) {
-  const S difference = x - y;
-  if (difference > error) return Truth::no;
-  if (difference <= -error) return Truth::yes;
+  const Rational difference = exact_rational(x) - exact_rational(y), e = exact_rational(error);
+  if (difference > e) return Truth::no;
+  if (difference <= -e) return Truth::yes;
   return Truth::undecided;
 }
 
@@ -158,7 +160,7 @@ struct Check {
 // bound by more than the combined error; "holds" needs every choice to meet it.
 template <class S>
 Verdict decide(const Check<S>& check, Truth hypotheses) {
-  const S error = check.bound_error + check.actual_error;
+  const S error = round_up<S>(exact_rational(check.bound_error) + exact_rational(check.actual_error));
   Truth every_meets, some_meets;
   if (check.lower_bound) {
     every_meets = at_most(check.bound, check.actual.lo, error);
@@ -168,8 +170,10 @@ Verdict decide(const Check<S>& check, Truth hypotheses) {
     some_meets = at_most(check.actual.lo, check.bound, error);
   }
   if (hypotheses == Truth::no) return Verdict::out_of_scope;
+  // A claim needs its hypotheses decided: the exact re-check settles them.
+  if (hypotheses == Truth::undecided) return Verdict::undecided;
   if (every_meets == Truth::yes) return Verdict::holds;
-  if (some_meets == Truth::no) return hypotheses == Truth::yes ? Verdict::violated : Verdict::undecided;
+  if (some_meets == Truth::no) return Verdict::violated;
   if (some_meets == Truth::yes && every_meets == Truth::no) return Verdict::holds_for_some_choices;
   return Verdict::undecided;
 }
@@ -256,29 +260,48 @@ void finish_row(ResultRow<S>& row) {
     if (severity(c.verdict) > severity(row.verdict)) row.verdict = c.verdict;
 }
 
-// A closed form f evaluated where its constants carry errors: f is monotone
-// in each constant on its domain (true of every bound of the paper), so its
-// range over the box of constants is attained at a corner; clamp keeps each
-// constant in its domain. Returns the largest deviation from f at the centre
-// plus the rounding of a few dozen operations.
+// A scalar with its certified error: the exact quantity lies in
+// [value - error, value + error].
+template <class S>
+struct Enclosed {
+  S value, error;
+};
+
+// A closed form of the paper where its constants are enclosures
+// (docs/verdicts.md, "Closed forms"). f(gamma, constants) is generic over the
+// scalar and monotone in each constant on its domain (true of every bound of
+// the paper), so its range over the box of the constants' enclosures, clamped
+// to [low, high], is attained at a corner. Every corner is evaluated in exact
+// rational arithmetic at the input's exact gamma and multiplied by each end of
+// `scale` (the reward range, an enclosure too), so nothing is rounded but the
+// result: the nearest scalar to the centre's value, and the distance from it
+// to the farther end of the range, rounded up. Exact mode: f itself, error 0.
 template <class S, class F>
-S propagated_error(F f, const std::vector<S>& centre, const std::vector<S>& errors, const std::vector<S>& low,
-                   const std::vector<S>& high) {
+Enclosed<S> enclose_closed_form(F f, const Rational& gamma, const Enclosed<S>& scale, const std::vector<S>& centre,
+                                const std::vector<S>& errors, const std::vector<S>& low, const std::vector<S>& high) {
   if constexpr (is_exact<S>()) {
-    return S(0);
+    return {scale.value * f(gamma, centre), S(0)};
   } else {
-    const S at_centre = f(centre);
-    S worst(0);
     const std::size_t k = centre.size();
-    for (std::size_t mask = 0; mask < (std::size_t{1} << k); ++mask) {
-      std::vector<S> corner(centre);
-      for (std::size_t i = 0; i < k; ++i) {
-        corner[i] = (mask >> i) & 1 ? centre[i] + errors[i] : centre[i] - errors[i];
-        corner[i] = std::min(std::max(corner[i], low[i]), high[i]);
-      }
-      worst = std::max(worst, abs_value(f(corner) - at_centre));
+    std::vector<Rational> x(k), e(k), lo(k), hi(k);
+    for (std::size_t i = 0; i < k; ++i) {
+      x[i] = exact_rational(centre[i]), e[i] = exact_rational(errors[i]);
+      lo[i] = exact_rational(low[i]), hi[i] = exact_rational(high[i]);
     }
-    return worst + S(64) * unit_roundoff<S>() * abs_value(at_centre);
+    const Rational s = exact_rational(scale.value), s_error = exact_rational(scale.error);
+    const S value = from_rational<S>(s * f(gamma, x));
+    const Rational at = exact_rational(value);
+    Rational farthest(0);
+    for (std::size_t mask = 0; mask < (std::size_t{1} << k); ++mask) {
+      std::vector<Rational> corner(x);
+      for (std::size_t i = 0; i < k; ++i) {
+        corner[i] = (mask >> i) & 1 ? x[i] + e[i] : x[i] - e[i];
+        corner[i] = std::min(std::max(corner[i], lo[i]), hi[i]);
+      }
+      const Rational v = f(gamma, corner);
+      for (const Rational& end : {s - s_error, s + s_error}) farthest = std::max(farthest, abs_value(end * v - at));
+    }
+    return {value, round_up<S>(farthest)};
   }
 }
 

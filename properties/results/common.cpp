@@ -93,6 +93,15 @@ S unbounded() {
 }
 
 template <class S>
+Enclosed<S> reward_range(const Analysis<S>& a) {
+  if (!a.scale.rescaled) return {S(1), S(0)};
+  // range = hi - lo, each rounded from the input by at most rounding.reward.
+  const S& range = a.scale.range;
+  return {range, round_up<S>(exact_rational(unit_roundoff<S>() * abs_value(range)) +
+                             Rational(2) * exact_rational(a.instance->mdp.rounding.reward))};
+}
+
+template <class S>
 S gap_error(const Analysis<S>& a, const ExecutedValue<S>& e) {
   return value_error(a, a.optimal.error_bound) + value_error(a, e.error_bound);
 }

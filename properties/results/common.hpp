@@ -63,16 +63,25 @@ S value_error(const Analysis<S>& a, const S& solver);
 template <class S>
 S unbounded();
 
-// bound = range * f(constants), with its error propagated from the constants'
-// errors (properties/verdict.hpp, propagated_error); `low`/`high` keep the
-// constants in their domains.
+// The reward range as an enclosure: its computed value, and how far the
+// input's range can be from it (the rounding of the rewards and of the
+// subtraction); exactly 1 when the rewards lie in [0, 1].
+template <class S>
+Enclosed<S> reward_range(const Analysis<S>& a);
+
+// bound = range * f(gamma, constants), enclosed from the constants' errors at
+// the input's exact gamma (properties/verdict.hpp, enclose_closed_form);
+// `low`/`high` keep the constants in their domains. f is generic over the
+// scalar: [&](const auto& gamma, const auto& x) { return bounds::...(gamma, h, x[0]); }.
 template <class S, class F>
 void set_bound(Check<S>& check, const Analysis<S>& a, F f, const std::vector<S>& constants,
                const std::vector<S>& errors, const std::vector<S>& low, const std::vector<S>& high,
                bool in_reward_units = true) {
-  const S scale = in_reward_units ? a.scale.range : S(1);
-  check.bound = scale * f(constants);
-  check.bound_error = scale * propagated_error<S>(f, constants, errors, low, high);
+  const auto enclosed =
+      enclose_closed_form<S>(f, a.instance->mdp.exact_gamma(),
+                             in_reward_units ? reward_range(a) : Enclosed<S>{S(1), S(0)}, constants, errors, low, high);
+  check.bound = enclosed.value;
+  check.bound_error = enclosed.error;
 }
 
 // V*(s) - e(s) over an executed value's interval, and its error.
@@ -107,6 +116,7 @@ bool needs_missing(ResultRow<S>& row, const Analysis<S>& a, std::initializer_lis
   PREFIX template Truth through_ties<S>(const Analysis<S>& a, bool fails);                                    \
   PREFIX template S value_error<S>(const Analysis<S>& a, const S& solver);                                    \
   PREFIX template S unbounded<S>();                                                                           \
+  PREFIX template Enclosed<S> reward_range<S>(const Analysis<S>& a);                                          \
   PREFIX template S gap_error<S>(const Analysis<S>& a, const ExecutedValue<S>& e);                            \
   PREFIX template bool needs_missing<S>(ResultRow<S> & row, const Analysis<S>& a,                             \
                                         std::initializer_list<const char*> quantities);

@@ -11,7 +11,6 @@ CorollaryVbHypotheses<S> corollary_vb_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> corollary_vb(const Analysis<S>& a) {
-  const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "corollary:vb";
@@ -26,7 +25,7 @@ ResultRow<S> corollary_vb(const Analysis<S>& a) {
   const auto star_support = support_states(a.data_star.data);
   Check<S> bound;
   bound.claim = "V* - V~_ac <= bound on supp(P_D*(s_t))";
-  set_bound(bound, a, [&](const std::vector<S>& x) { return bounds::corollary_vb(gamma, h, x[0]); },
+  set_bound(bound, a, [&](const auto& g, const auto& x) { return bounds::corollary_vb(g, h, x[0]); },
             {*hypotheses.star_weak_olc.constant}, {hypotheses.star_weak_olc.error}, {S(0)}, {S(1)});
   bound.actual_error = gap_error(a, a.v_tilde_ac);
   if (!evaluate_check(bound, star_support, hold, gap_to_optimal(a, a.v_tilde_ac)))

@@ -6,7 +6,6 @@ namespace olc::results {
 
 template <class S>
 ResultRow<S> prop_comparetight(const Analysis<S>& a) {
-  const S gamma = a.instance->mdp.gamma;
   ResultRow<S> row;
   row.label = "prop:comparetight";
   row.statement = "V+_ac - V+_n = delta~_n / (1 - gamma) - sigma is attainable, with V* = V+_ac";
@@ -16,7 +15,11 @@ ResultRow<S> prop_comparetight(const Analysis<S>& a) {
                                            a.errors.value_constant(value_error(a, a.optimal.error_bound)))};
   Check<S> check;
   check.claim = "V+_ac - V+_n on supp(P_D*(s_t))";
-  check.bound = a.scale.range * bounds::comparetight(gamma, in_units(a, a.suboptimality.delta_tilde), S(0));
+  const auto& delta = row.hypotheses.front();
+  set_bound(check, a,
+            [&](const auto& g, const auto& x) { return bounds::comparetight(g, x[0], std::decay_t<decltype(g)>(0)); },
+            {in_units(a, a.suboptimality.delta_tilde)}, {in_units(a, delta.error)}, {-unbounded<S>()},
+            {unbounded<S>()});
   check.actual_error = value_error(a, a.v_plus_ac.error_bound) + value_error(a, a.v_plus_n.error_bound);
   evaluate_check(check, support_states(a.data_star.data), Truth::yes, [&](int s) {
     const auto i = static_cast<std::size_t>(s);

@@ -11,7 +11,6 @@ ThmBcvbiasHypotheses<S> thm_bcvbias_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_bcvbias(const Analysis<S>& a) {
-  const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "thm:bcvbias";
@@ -21,7 +20,7 @@ ResultRow<S> thm_bcvbias(const Analysis<S>& a) {
   row.hypotheses = hypotheses.list();
   Check<S> check;
   check.claim = "|V_ac - Vhat_ac| <= bound on supp(P_D(s_t))";
-  set_bound(check, a, [&](const std::vector<S>& x) { return bounds::bcvbias(gamma, h, x[0]); },
+  set_bound(check, a, [&](const auto& g, const auto& x) { return bounds::bcvbias(g, h, x[0]); },
             {*hypotheses.weak_olc.constant}, {hypotheses.weak_olc.error}, {S(0)}, {S(1)});
   check.actual_error = value_error(a, a.v_ac.error_bound) + value_error(a, a.vhat_ac_error);
   evaluate_check(check, a.support, all_hold(row.hypotheses), [&](int s) {

@@ -16,7 +16,6 @@ ThmCompareHypotheses<S> thm_compare_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_compare(const Analysis<S>& a) {
-  const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h, n = a.instance->n;
   ResultRow<S> row;
   row.label = "thm:compare";
@@ -32,7 +31,7 @@ ResultRow<S> thm_compare(const Analysis<S>& a) {
   check.lower_bound = true;
   const S delta = in_units(a, a.suboptimality.delta);
   const S delta_error = in_units(a, hypotheses.suboptimality.error);
-  set_bound(check, a, [&](const std::vector<S>& x) { return bounds::compare(gamma, h, n, x[0], x[1]); },
+  set_bound(check, a, [&](const auto& g, const auto& x) { return bounds::compare(g, h, n, x[0], x[1]); },
             {hypotheses.suboptact.eps, delta}, {hypotheses.suboptact.eps_error, delta_error}, {S(0), -unbounded<S>()},
             {S(1), unbounded<S>()});
   check.actual_error = value_error(a, a.v_plus_ac.error_bound) + value_error(a, a.nstep.error_bound);

@@ -25,8 +25,8 @@ ResultRow<S> thm_ddyn_con(const Analysis<S>& a) {
   Check<S> check;
   check.claim = "the weak eps_h of D <= bound";
   set_bound(
-      check, a, [&](const std::vector<S>& x) { return bounds::ddyn_con(h, x[0]); }, {*hypotheses.determinism.constant},
-      {hypotheses.determinism.error}, {S(0)}, {S(1)}, false);
+      check, a, [&](const auto&, const auto& x) { return bounds::ddyn_con(h, x[0]); },
+      {*hypotheses.determinism.constant}, {hypotheses.determinism.error}, {S(0)}, {S(1)}, false);
   check.actual_error = a.errors.probability;
   evaluate_check(check, {a.olc.weak_state}, all_hold(row.hypotheses), [&](int) {
     return ValueRange<S>{a.olc.weak_eps, a.olc.weak_eps};

@@ -18,7 +18,8 @@ ResultRow<S> thm_lottery(const Analysis<S>& a) {
   check.actual_error = gap_error(a, a.v_plus_ac);
   evaluate_check(check, support_states(a.data_star.data), Truth::yes, gap_to_optimal(a, a.v_plus_ac));
   if (check.witness >= 0 && gamma != S(0)) {
-    check.bound = check.actual.hi;
+    check.bound = check.actual.hi;  // what the instance attains: a computed value, with its error
+    check.bound_error = check.actual_error;
     row.note = "attained c = (1 - gamma) (V* - V+_ac) / (gamma * range) = " +
                to_text(in_units(a, check.actual.hi) * (S(1) - gamma) / gamma) + "; V*_ac - V+_ac = " +
                to_text(a.v_star_ac.V[static_cast<std::size_t>(check.witness)] -

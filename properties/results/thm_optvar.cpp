@@ -42,7 +42,7 @@ ResultRow<S> thm_optvar(const Analysis<S>& a) {
   const S error = in_units(a, hypotheses.local_variability.error);
   Check<S> check;
   check.claim = "V* - V-bullet <= bound on supp(P_D*(s_t)), D* the components flagged optimal";
-  set_bound(check, a, [&](const std::vector<S>& x) { return bounds::optvar_corrected(gamma, h, x[0], x[1]); },
+  set_bound(check, a, [&](const auto& g, const auto& x) { return bounds::optvar_corrected(g, h, x[0], x[1]); },
             {theta_l, theta_g}, {error, error}, {S(0), S(0)}, {unbounded<S>(), unbounded<S>()});
   check.actual_error = gap_error(a, a.v_bullet);
   row.note = "the bound as printed: " + to_text(a.scale.range * bounds::optvar(gamma, h, theta_l, theta_g));

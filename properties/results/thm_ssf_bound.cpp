@@ -44,7 +44,6 @@ ThmSsfBoundHypotheses<S> thm_ssf_bound_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_ssf_bound(const Analysis<S>& a) {
-  const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "thm:ssf-bound";
@@ -54,7 +53,7 @@ ResultRow<S> thm_ssf_bound(const Analysis<S>& a) {
   row.hypotheses = hypotheses.list();
   Check<S> check;
   check.claim = "V* - V-bullet <= bound on supp(P_D*(s_t))";
-  set_bound(check, a, [&](const std::vector<S>& x) { return bounds::ssf_bound(gamma, h, x[0], x[1]); },
+  set_bound(check, a, [&](const auto& g, const auto& x) { return bounds::ssf_bound(g, h, x[0], x[1]); },
             {a.open_loop_mix.alpha, in_units(a, a.shortcuts.theta)},
             {hypotheses.alpha.error, in_units(a, hypotheses.shortcuts.error)}, {S(0), -unbounded<S>()},
             {S(1), unbounded<S>()});

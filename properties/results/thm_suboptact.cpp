@@ -20,7 +20,6 @@ ThmSuboptactHypotheses<S> thm_suboptact_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_suboptact(const Analysis<S>& a) {
-  const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "thm:suboptact";
@@ -33,7 +32,7 @@ ResultRow<S> thm_suboptact(const Analysis<S>& a) {
   row.hypotheses = hypotheses.list();
   Check<S> check;
   check.claim = "V* - V+_ac <= bound on supp(P_D*(s_t))";
-  set_eps_bound(check, a, hypotheses, [&](const S& eps) { return bounds::suboptact(gamma, h, eps); });
+  set_eps_bound(check, a, hypotheses, [&](const auto& g, const auto& eps) { return bounds::suboptact(g, h, eps); });
   check.actual_error = gap_error(a, a.v_plus_ac);
   if (!evaluate_check(check, support_states(a.data_star.data), all_hold(row.hypotheses),
                       gap_to_optimal(a, a.v_plus_ac)))

@@ -26,11 +26,12 @@ struct ThmSuboptactHypotheses {
 template <class S>
 ThmSuboptactHypotheses<S> thm_suboptact_hypotheses(const Analysis<S>& a);
 
-// thm:suboptact's bound at the computed eps_h, in reward units, with its error.
+// thm:suboptact's bound at the computed eps_h, in reward units, with its error;
+// closed_form(gamma, eps) is generic over the scalar (set_bound).
 template <class S, class F>
 void set_eps_bound(Check<S>& check, const Analysis<S>& a, const ThmSuboptactHypotheses<S>& h, F closed_form) {
-  set_bound(check, a, [&](const std::vector<S>& x) { return closed_form(x[0]); }, {h.eps}, {h.eps_error}, {S(0)},
-            {S(1)});
+  set_bound(check, a, [&](const auto& g, const auto& x) { return closed_form(g, x[0]); }, {h.eps}, {h.eps_error},
+            {S(0)}, {S(1)});
 }
 
 template <class S>

@@ -18,7 +18,6 @@ ThmSuboptdqcHypotheses<S> thm_suboptdqc_hypotheses(const Analysis<S>& a) {
 
 template <class S>
 ResultRow<S> thm_suboptdqc(const Analysis<S>& a) {
-  const S gamma = a.instance->mdp.gamma;
   const int h = a.instance->h;
   ResultRow<S> row;
   row.label = "thm:suboptdqc";
@@ -31,7 +30,8 @@ ResultRow<S> thm_suboptdqc(const Analysis<S>& a) {
   row.hypotheses = hypotheses.list();
   Check<S> check;
   check.claim = "V* - V-bullet <= bound on supp(P_D*(s_t))";
-  set_eps_bound(check, a, hypotheses.suboptact, [&](const S& eps) { return bounds::suboptdqc(gamma, h, eps); });
+  set_eps_bound(check, a, hypotheses.suboptact,
+                [&](const auto& g, const auto& eps) { return bounds::suboptdqc(g, h, eps); });
   check.actual_error = gap_error(a, a.v_bullet);
   if (!evaluate_check(check, support_states(a.data_star.data), all_hold(row.hypotheses), gap_to_optimal(a, a.v_bullet)))
     row.not_evaluated = "no state in scope";
