@@ -48,7 +48,9 @@ const ResultRow<S>* find_row(const Analysis<S>& a, const std::string& label) {
 
 template <class S>
 bool needs_exact_recheck(const ResultRow<S>& row) {
-  if (row.verdict == Verdict::undecided) return true;
+  // A floating "violated" is a claim against the paper (exit 3): confirmed
+  // exactly wherever that is affordable, like every undecided row.
+  if (row.verdict == Verdict::undecided || row.verdict == Verdict::violated) return true;
   for (const auto& h : row.hypotheses)
     if (h.holds == Truth::undecided) return true;
   return false;
@@ -75,7 +77,8 @@ int recheck_exactly(Analysis<S>& a, const Instance<Rational>& exact, const Analy
       for (std::size_t i = 0; i < row.checks.size() && i < exact_row->checks.size(); ++i)
         row.checks[i].verdict = exact_row->checks[i].verdict;
       row.recheck =
-          std::string("undecided within rounding; re-checked in exact arithmetic: ") + verdict_text(exact_row->verdict);
+          std::string(row.verdict == Verdict::violated ? "violated within rounding" : "undecided within rounding") +
+          "; re-checked in exact arithmetic: " + verdict_text(exact_row->verdict);
       row.verdict = exact_row->verdict;
       ++changed;
     }

@@ -49,7 +49,12 @@ ErrorModel<S> error_model(const Instance<S>& instance, std::uint64_t supported_c
     e.probability = S(4) * e.rho;
     const S one_minus_gamma = S(1) - mdp.gamma;
     const S v_max = r_max / one_minus_gamma;
-    e.value_input = S(2) * e.rho * v_max / one_minus_gamma;
+    // The input's own rounding (measured on conversion) is covered by rho
+    // unless the model was rounded more coarsely than u per number.
+    S input = std::max(mdp.rounding.transition, r_max > S(0) ? mdp.rounding.reward / r_max : S(0));
+    if (mdp.rounding.gamma && mdp.gamma > S(0))
+      input = std::max(input, round_up<S>(abs_value(exact_rational(mdp.gamma) - *mdp.rounding.gamma)) / mdp.gamma);
+    e.value_input = S(2) * std::max(e.rho, input) * v_max / one_minus_gamma;
     e.value_scale = v_max + r_max;
   }
   return e;
@@ -148,6 +153,7 @@ void evaluate_tie_breaks(Analysis<S>& a, const AnalysisOptions& options) {
         auto choices = a.fixed_point.best;
         choices[s] = {chunk};
         auto value = chunk_policy_value(mdp, choices, h, max_nodes);
+        a.v_plus_ac_by_tie_error = std::max(a.v_plus_ac_by_tie_error, value.error_bound);
         a.v_plus_ac_by_tie[s].push_back(
             {chunk, {value.lo[static_cast<std::size_t>(s)], value.hi[static_cast<std::size_t>(s)]}});
       }

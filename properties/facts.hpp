@@ -48,7 +48,7 @@ template <class S>
 struct ErrorModel {
   S rho{0};          // relative error of a computed probability
   S probability{0};  // absolute error of a computed TV, mass or share (eps_h, alpha, beta, determinism)
-  S value_input{0};  // error a value inherits from the rounding of the model's data: 2 rho Vmax / (1 - gamma)
+  S value_input{0};  // error a value inherits from the rounding of the model's data: 2 r Vmax / (1 - gamma)
   S value_scale{0};  // max |V*| + max |r|: the size of value-type constants
   // A value computed by a solver with certified error `solver`.
   S value(const S& solver) const { return solver + value_input; }
@@ -99,6 +99,7 @@ struct Analysis {
   // evaluate_tie_breaks fills them (analyse_instance calls it), compute_facts
   // leaves them empty.
   std::map<int, std::vector<std::pair<std::vector<int>, ValueRange<S>>>> v_plus_ac_by_tie;
+  S v_plus_ac_by_tie_error{0};  // the largest certified solver error among them
   OptimalChunkValues<S> v_star_ac;
   NStepFixedPoint<S> nstep;
   ExecutedValue<S> v_plus_n;
