@@ -486,9 +486,17 @@ SemiMdpSolution<S> solve_semi_mdp(const SemiMdp<S>& model, bool maximize) {
   } else if constexpr (is_exact<S>()) {
     // Storm's exact mode: the float policy is a guess, exact policy iteration
     // from it ends at the exact optimum whatever the guess was.
+    std::optional<SemiMdpSolution<double>> guess;
     if (const auto copy = double_copy(model)) {
-      const auto guess = detail::value_iteration(*copy, maximize);
-      solution = detail::policy_iteration(model, maximize, &guess.choice);
+      // Only a guess: where value iteration in double gives up (gamma near 1
+      // without span bounds), exact policy iteration needs no guess.
+      try {
+        guess = detail::value_iteration(*copy, maximize);
+      } catch (const std::runtime_error&) {
+      }
+    }
+    if (guess) {
+      solution = detail::policy_iteration(model, maximize, &guess->choice);
       solution.method = "policy iteration, warm-started by value iteration in double, SCC-wise sparse elimination";
     } else {
       solution = detail::policy_iteration(model, maximize);
