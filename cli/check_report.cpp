@@ -236,6 +236,27 @@ json report_json(const Instance<S>& instance, const ReachedAnalysis<S>& reached,
       optional_point(chunks && a.has("open_loop_mix") && a.open_loop_mix.decomposable &&
                          !a.open_loop_mix.star.components.empty() && !a.open_loop_mix.open_loop.components.empty(),
                      a.open_loop_mix.alpha);
+  // Floating modes: the certified error of each per-state quantity
+  // (docs/verdicts.md), a sup-norm bound, so the same at every state; the
+  // exact quantity lies within it of the printed value (of each end of an
+  // interval). Rounded up to a double.
+  json errors = nullptr;
+  if constexpr (!is_exact<S>()) {
+    auto up = [](const S& x) { return json(round_up<double>(exact_rational(x))); };
+    auto value = [&](bool present, const S& solver) { return present ? up(a.errors.value(solver)) : json(nullptr); };
+    errors = {{"weak_eps", olc ? up(a.errors.probability) : json(nullptr)},
+              {"strong_eps", olc && chunks ? up(a.errors.probability) : json(nullptr)},
+              {"V_star", value(true, a.optimal.error_bound)},
+              {"Vhat_ac", value(a.has("Vhat_ac"), a.vhat_ac_error)},
+              {"V_ac", value(a.has("V_ac"), a.v_ac.error_bound)},
+              {"Vhat_plus_ac", value(chunks && a.has("Vhat+_ac"), a.fixed_point.error_bound)},
+              {"V_plus_ac_by_tie", value(chunks && a.has("V+_ac"), a.v_plus_ac_by_tie_error)},
+              {"V_plus_ac", value(chunks && a.has("V+_ac"), a.v_plus_ac.error_bound)},
+              {"V_bullet", value(chunks && a.has("V-bullet"), a.v_bullet.error_bound)},
+              {"V_star_ac", value(chunks && a.has("V*_ac"), a.v_star_ac.error_bound)},
+              {"Vhat_plus_n", value(a.has("Vhat+_n"), a.nstep.error_bound)},
+              {"V_plus_n", value(a.has("V+_n"), a.v_plus_n.error_bound)}};
+  }
   auto state_entry = [&](int s) {
     json entry;
     const auto olc_at = a.olc.per_state.find(s);
@@ -274,6 +295,7 @@ json report_json(const Instance<S>& instance, const ReachedAnalysis<S>& reached,
     entry["Vhat_plus_n"] = nstep != a.nstep.V.end() ? point(nstep->second) : json(nullptr);
     entry["V_plus_n"] = interval(a.v_plus_n, s);
     entry["reached"] = true;
+    if (!errors.is_null()) entry["errors"] = errors;
     return entry;
   };
   // A state the data never reaches keeps every key, each null.
