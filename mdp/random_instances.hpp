@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -17,6 +18,7 @@ struct RandomInstanceOptions {
   int max_components = 3;
   int denominator = 6;  // probabilities are multiples of 1/denominator
   bool allow_open_loop = true;
+  std::optional<Rational> gamma;  // else k/20, k drawn in 0..19 (drawn either way: the rest of the draw is the same)
 };
 
 // A random distribution over `support` with probabilities k/denominator.
@@ -54,7 +56,8 @@ inline Instance<Rational> random_instance(std::uint64_t seed, const RandomInstan
   Instance<Rational> instance;
   instance.h = uniform(o.min_h, o.max_h);
   instance.n = instance.h;
-  instance.mdp = make_mdp<Rational>(states, actions, Rational(uniform(0, 19), 20));
+  const Rational drawn_gamma(uniform(0, 19), 20);
+  instance.mdp = make_mdp<Rational>(states, actions, o.gamma ? *o.gamma : drawn_gamma);
   for (int s = 0; s < S; ++s)
     for (int a = 0; a < A; ++a) {
       for (const auto& [t, p] : random_distribution(rng, range(S), o.denominator))

@@ -74,6 +74,33 @@ def test_double_values_equal_olc_check(olc_check, path):
             assert list(row) == [expected["lo"]["decimal"], expected["hi"]["decimal"]]
 
 
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.rsplit("/", 1)[-1])
+def test_double_errors_contain_the_exact_values(path):
+    """In double every per-state entry carries each quantity's certified error,
+    and the exact value lies within it (each end of an interval); exact mode
+    has none."""
+    exact = olc.analyse(path)
+    double = olc.analyse(path, scalar="double", exact_recheck=False)
+    assert all("errors" not in exact.json["per_state"][s] for s in exact.states)
+    checked = 0
+    for s in double.states:
+        entry, truth = double.values["per_state"][s], exact.values["per_state"][s]
+        if not entry["reached"]:
+            continue
+        for quantity in ("V_star", "Vhat_ac", "V_ac", "Vhat_plus_ac", "V_star_ac", "Vhat_plus_n", "V_plus_n"):
+            x, y, error = entry[quantity], truth[quantity], entry["errors"][quantity]
+            if x is None or y is None:
+                continue
+            # An interval: the exact one inside the floating one widened by the
+            # error (floating ties are a superset of the exact ones).
+            lo, hi = (x["lo"], x["hi"]) if isinstance(x, dict) else (x, x)
+            exact_lo, exact_hi = (y["lo"], y["hi"]) if isinstance(y, dict) else (y, y)
+            assert Fraction(lo) - Fraction(error) <= exact_lo, (path, s, quantity)
+            assert exact_hi <= Fraction(hi) + Fraction(error), (path, s, quantity)
+            checked += 1
+    assert checked >= len(double.states)
+
+
 # MPFR is the slowest scalar: two examples, one with chunk ties.
 @pytest.mark.parametrize("name", ["components.json", "thm_lottery.json"])
 def test_mpfr_values_equal_olc_check(olc_check, name):

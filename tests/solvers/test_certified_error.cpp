@@ -1,0 +1,58 @@
+// The solvers' certified error alone (docs/verdicts.md, "Solver values"): a
+// floating model's V* is compared with the exact V* of the very same model
+// (its double or MPFR numbers read as the rationals they are), so no input
+// rounding enters and the a posteriori bound |BV - V| / (1 - d) plus the
+// rounding of BV must contain the whole difference, at gammas where the
+// factor 1 / (1 - d) is 10^3 to 10^7.
+#include <gtest/gtest.h>
+
+#include "mdp/random_instances.hpp"
+#include "solvers/optimal.hpp"
+
+using namespace olc;
+
+namespace test_certified_error {
+namespace {
+
+template <class S>
+void check_solver(const Mdp<Rational>& input, const char* scalar, int& compared, Rational& worst_ratio) {
+  const Mdp<S> floating = convert_mdp<S>(input, [](const Rational& x) { return from_rational<S>(x); });
+  const Mdp<Rational> same_model = convert_mdp<Rational>(floating, [](const S& x) { return exact_rational(x); });
+  const auto f = optimal_values(floating);
+  const auto e = optimal_values(same_model);
+  const Rational bound = exact_rational(f.error_bound);
+  for (std::size_t s = 0; s < e.V.size(); ++s) {
+    const Rational observed = abs_value(exact_rational(f.V[s]) - e.V[s]);
+    ++compared;
+    EXPECT_LE(observed, bound) << scalar << " gamma " << input.gamma << " state " << s << ": floating "
+                               << to_text(f.V[s]) << ", exact " << to_text(e.V[s]) << ", certified error "
+                               << to_text(f.error_bound);
+    if (observed > 0) worst_ratio = std::max(worst_ratio, observed / std::max(bound, Rational(1, 1000000000)));
+  }
+}
+
+}  // namespace
+
+TEST(CertifiedError, ContainsTheSolversWholeErrorNearGammaOne) {
+  int compared = 0;
+  Rational worst_double(0), worst_mpfr(0);
+  for (const Rational& gamma : {Rational(999, 1000), Rational(99999, 100000), Rational(1) - Rational(1, 10000000)})
+    for (std::uint64_t seed = 0; seed < 30; ++seed) {
+      random::RandomInstanceOptions o;
+      o.gamma = gamma;
+      o.max_states = 6;
+      const auto instance = random::random_instance(seed, o);
+      try {
+        check_solver<double>(instance.mdp, "double", compared, worst_double);
+      } catch (const std::runtime_error&) {
+        // value iteration in double may give up near gamma = 1: no bound to check
+      }
+      Mpfr::default_precision(50);
+      check_solver<Mpfr>(instance.mdp, "mpfr", compared, worst_mpfr);
+    }
+  EXPECT_GE(compared, 300);
+  std::cout << "[certified error] " << compared << " values; largest observed / certified error: double "
+            << to_double(worst_double) << ", mpfr " << to_double(worst_mpfr) << "\n";
+}
+
+}  // namespace test_certified_error
