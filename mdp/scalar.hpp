@@ -81,9 +81,15 @@ struct ScalarTraits<Mpfr> {
   static constexpr bool iterative_solves = false;
   // The unit roundoff u of docs/verdicts.md: every operation x op y returns
   // (x op y)(1 + d) with |d| <= u; the error bounds are multiples of it.
+  // MPFR rounds correctly to nearest, so u = 2^-p at the default precision's
+  // p bits (Boost sets p from the decimal digits, above 3.32 bits a digit).
   static Mpfr unit_roundoff() {
-    return boost::multiprecision::pow(Mpfr(10), 1 - static_cast<int>(Mpfr::default_precision()));
+    Mpfr u(1);
+    mpfr_mul_2si(u.backend().data(), u.backend().data(), -static_cast<long>(default_bits()), MPFR_RNDN);
+    return u;
   }
+  // The precision p in bits of a value made now.
+  static long default_bits() { return static_cast<long>(mpfr_get_prec(Mpfr(0).backend().data())); }
   static Mpfr improvement_tolerance() {  // a few hundred ulps of the precision
     return boost::multiprecision::pow(Mpfr(10), -static_cast<int>(Mpfr::default_precision()) + 10);
   }
