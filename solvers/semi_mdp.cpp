@@ -426,31 +426,111 @@ OLC_FOR_EACH_SCALAR(OLC_SEMI_MDP_DETAIL_INSTANTIATIONS, )
 
 namespace olc {
 
+namespace {
+
+// certified_error evaluates the residual in a wider format than the values,
+// so that its own rounding is negligible beside the residual: double in the
+// x87 extended format (a 64-bit significand where the platform has it), MPFR
+// at twice the bits. `unit` is the wider format's unit roundoff.
+template <class S>
+struct WiderResidual;
+
+template <>
+struct WiderResidual<double> {
+  using type = long double;
+  static type widen(double x) { return x; }
+  static type unit() { return std::ldexp(1.0L, -std::numeric_limits<long double>::digits); }
+  static double up(type x) {
+    double d = static_cast<double>(x);
+    if (static_cast<type>(d) < x) d = std::nextafter(d, HUGE_VAL);
+    return d;
+  }
+};
+
+template <>
+struct WiderResidual<Mpfr> {
+  using type = Mpfr;
+  static type widen(const Mpfr& x) {
+    Mpfr w(0);  // made at the wider default precision, then set exactly
+    mpfr_set(w.backend().data(), x.backend().data(), MPFR_RNDN);
+    return w;
+  }
+  static type unit() { return ScalarTraits<Mpfr>::unit_roundoff(); }
+  static Mpfr up(const type& x) { return x; }  // rounded up by the caller at the values' precision
+};
+
+template <class W>
+W magnitude(const W& x) {
+  return x < W(0) ? W(-x) : x;
+}
+
+// Doubles MPFR's default precision while it lives (values are made at the
+// precision current when they are made); nothing for double.
+template <class S>
+struct WiderScope {};
+template <>
+struct WiderScope<Mpfr> {
+  unsigned digits = Mpfr::default_precision();
+  WiderScope() { Mpfr::default_precision(2 * digits + 2); }
+  ~WiderScope() { Mpfr::default_precision(digits); }
+  WiderScope(const WiderScope&) = delete;
+  WiderScope& operator=(const WiderScope&) = delete;
+};
+
+}  // namespace
+
 template <class S>
 S certified_error(const SemiMdp<S>& model, const std::vector<S>& value, bool maximize, const std::vector<int>* choice) {
   if constexpr (is_exact<S>()) {
     return S(0);
   } else {
-    const S u = unit_roundoff<S>();
-    S d(0), largest(0), residual(0), rounding(0);
-    for (const auto& v : value) largest = std::max(largest, abs_value(v));
-    for (int s = 0; s < model.size(); ++s) {
-      const auto& options = model.options[static_cast<std::size_t>(s)];
-      if (options.empty()) continue;
-      std::optional<S> best;
-      for (int o = 0; o < static_cast<int>(options.size()); ++o) {
-        const auto& option = options[static_cast<std::size_t>(o)];
-        d = std::max(d, option.discount);
-        rounding = std::max(rounding, S(static_cast<double>(option.next.size() + 3)) * u *
-                                          (abs_value(option.reward) + option.discount * largest));
-        if (choice && (*choice)[static_cast<std::size_t>(s)] != o) continue;
-        S q = option_value(option, value);
-        if (!best || (maximize ? q > *best : q < *best)) best = q;
+    using Wide = WiderResidual<S>;
+    using W = typename Wide::type;
+    std::optional<W> bound_wide;
+    {
+      [[maybe_unused]] WiderScope<S> scope;
+      const W u = Wide::unit();
+      // B contracts by the largest discount times an option's total mass:
+      // rounded laws may sum to a little more than 1.
+      W largest(0), residual(0), rounding(0), d(0);
+      for (const auto& v : value) largest = std::max(largest, Wide::widen(abs_value(v)));
+      for (int s = 0; s < model.size(); ++s) {
+        const auto& options = model.options[static_cast<std::size_t>(s)];
+        if (options.empty()) continue;
+        std::optional<W> best;
+        for (int o = 0; o < static_cast<int>(options.size()); ++o) {
+          const auto& option = options[static_cast<std::size_t>(o)];
+          const W discount = Wide::widen(option.discount);
+          W mass(0);
+          for (const auto& [t, p] : option.next) mass += Wide::widen(p);
+          d = std::max(d, discount * mass * (W(1) + W(static_cast<double>(option.next.size() + 2)) * u));
+          if (choice && (*choice)[static_cast<std::size_t>(s)] != o) continue;
+          // r + d sum_t p_t V_t: m products, m + 1 sums and the product by d,
+          // each within u of exact (the standard model, in the wider format).
+          W sum(0);
+          for (const auto& [t, p] : option.next)
+            sum += Wide::widen(p) * Wide::widen(value[static_cast<std::size_t>(t)]);
+          const W q = Wide::widen(option.reward) + discount * sum;
+          const W terms = magnitude(Wide::widen(option.reward)) + discount * mass * largest;
+          rounding = std::max(rounding, W(static_cast<double>(option.next.size() + 4)) * u * terms);
+          if (!best || (maximize ? q > *best : q < *best)) best = q;
+        }
+        const W v = Wide::widen(value[static_cast<std::size_t>(s)]);
+        residual = std::max(residual, magnitude(W(*best - v)));
       }
-      residual = std::max(residual, abs_value(*best - value[static_cast<std::size_t>(s)]));
+      if (d >= W(1)) throw std::runtime_error("a model with discount 1 has no certified error bound");
+      // The residual's subtraction (u (|BV| + |V|)), then the sum, 1 - d and
+      // the division each within u: a factor 1 + 4u covers them.
+      const W numerator = residual + rounding + W(3) * u * largest;
+      bound_wide = numerator / (W(1) - d) * (W(1) + W(4) * u);
     }
-    if (d >= S(1)) throw std::runtime_error("a model with discount 1 has no certified error bound");
-    return (residual + S(2) * rounding + u * largest) / (S(1) - d);
+    if constexpr (std::is_same_v<S, Mpfr>) {
+      Mpfr out(0);
+      mpfr_set(out.backend().data(), bound_wide->backend().data(), MPFR_RNDU);
+      return out * (Mpfr(1) + Mpfr(2) * unit_roundoff<Mpfr>());
+    } else {
+      return Wide::up(*bound_wide) * (1 + 2 * unit_roundoff<double>());
+    }
   }
 }
 

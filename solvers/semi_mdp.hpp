@@ -123,10 +123,11 @@ OLC_FOR_EACH_SCALAR(OLC_SEMI_MDP_DETAIL_INSTANTIATIONS, extern)
 
 // A posteriori error bound in the floating modes (docs/verdicts.md): B, the
 // model's Bellman operator (max or min over options, or the fixed `choice`),
-// is a d-contraction with d the largest discount, so |V - V_exact| <=
-// |BV - V| / (1 - d), V_exact the fixed point of the model as stored. The
-// rounding of computing BV itself is bounded in the standard model: an option
-// value sums m + 2 terms, each within (m + 3) u of exact. 0 in exact mode.
+// is a d-contraction with d the largest discount times an option's total mass
+// (a rounded law may sum to a little over 1), so |V - V_exact| <=
+// |BV - V| / (1 - d), V_exact the fixed point of the model as stored. BV - V
+// is evaluated in a wider format (long double for double, twice the bits for
+// MPFR), its rounding bounded in the standard model. 0 in exact mode.
 template <class S>
 S certified_error(const SemiMdp<S>& model, const std::vector<S>& value, bool maximize,
                   const std::vector<int>* choice = nullptr);
