@@ -243,19 +243,21 @@ json report_json(const Instance<S>& instance, const ReachedAnalysis<S>& reached,
   json errors = nullptr;
   if constexpr (!is_exact<S>()) {
     auto up = [](const S& x) { return json(round_up<double>(exact_rational(x))); };
-    auto value = [&](bool present, const S& solver) { return present ? up(a.errors.value(solver)) : json(nullptr); };
+    auto value = [&](bool present, const S& solver, const char* name) {
+      return present ? up(a.errors.value(solver, value_source(name))) : json(nullptr);
+    };
     errors = {{"weak_eps", olc ? up(a.errors.probability) : json(nullptr)},
               {"strong_eps", olc && chunks ? up(a.errors.probability) : json(nullptr)},
-              {"V_star", value(true, a.optimal.error_bound)},
-              {"Vhat_ac", value(a.has("Vhat_ac"), a.vhat_ac_error)},
-              {"V_ac", value(a.has("V_ac"), a.v_ac.error_bound)},
-              {"Vhat_plus_ac", value(chunks && a.has("Vhat+_ac"), a.fixed_point.error_bound)},
-              {"V_plus_ac_by_tie", value(chunks && a.has("V+_ac"), a.v_plus_ac_by_tie_error)},
-              {"V_plus_ac", value(chunks && a.has("V+_ac"), a.v_plus_ac.error_bound)},
-              {"V_bullet", value(chunks && a.has("V-bullet"), a.v_bullet.error_bound)},
-              {"V_star_ac", value(chunks && a.has("V*_ac"), a.v_star_ac.error_bound)},
-              {"Vhat_plus_n", value(a.has("Vhat+_n"), a.nstep.error_bound)},
-              {"V_plus_n", value(a.has("V+_n"), a.v_plus_n.error_bound)}};
+              {"V_star", value(true, a.optimal.error_bound, "V*")},
+              {"Vhat_ac", value(a.has("Vhat_ac"), a.vhat_ac_error, "Vhat_ac")},
+              {"V_ac", value(a.has("V_ac"), a.v_ac.error_bound, "V_ac")},
+              {"Vhat_plus_ac", value(chunks && a.has("Vhat+_ac"), a.fixed_point.error_bound, "Vhat+_ac")},
+              {"V_plus_ac_by_tie", value(chunks && a.has("V+_ac"), a.v_plus_ac_by_tie_error, "V+_ac")},
+              {"V_plus_ac", value(chunks && a.has("V+_ac"), a.v_plus_ac.error_bound, "V+_ac")},
+              {"V_bullet", value(chunks && a.has("V-bullet"), a.v_bullet.error_bound, "V-bullet")},
+              {"V_star_ac", value(chunks && a.has("V*_ac"), a.v_star_ac.error_bound, "V*_ac")},
+              {"Vhat_plus_n", value(a.has("Vhat+_n"), a.nstep.error_bound, "Vhat+_n")},
+              {"V_plus_n", value(a.has("V+_n"), a.v_plus_n.error_bound, "V+_n")}};
   }
   auto state_entry = [&](int s) {
     json entry;

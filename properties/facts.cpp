@@ -45,16 +45,26 @@ ErrorModel<S> error_model(const Instance<S>& instance, std::uint64_t supported_c
         static_cast<double>((fan + 1) * (fan + 1)) * static_cast<double>(instance.data.components.size() + 1) +
         static_cast<double>(segments + supported_chunks);
     const S u = unit_roundoff<S>();
-    e.rho = u * S(static_cast<double>(instance.segment_length() + 2)) * S(fan_in + 3);
-    e.probability = S(4) * e.rho;
-    const S one_minus_gamma = S(1) - mdp.gamma;
-    const S v_max = r_max / one_minus_gamma;
-    // The input's own rounding (measured on conversion) is covered by rho
-    // unless the model was rounded more coarsely than u per number.
+    const S length(static_cast<double>(instance.segment_length() + 2));
+    // The input's own rounding (measured on conversion), relative per number.
     S input = std::max(mdp.rounding.transition, r_max > S(0) ? mdp.rounding.reward / r_max : S(0));
     if (mdp.rounding.gamma && mdp.gamma > S(0))
       input = std::max(input, round_up<S>(abs_value(exact_rational(mdp.gamma) - *mdp.rounding.gamma)) / mdp.gamma);
-    e.value_input = S(2) * std::max(e.rho, input) * v_max / one_minus_gamma;
+    // Every step of a law also carries the model's rounding.
+    e.rho = length * (u * S(fan_in + 3) + input);
+    e.probability = S(4) * e.rho;
+    // A blind roll-out sums over one state's in-degree for a law and over the
+    // states for a reward.
+    const S rollout = length * (u * S(static_cast<double>(fan + mdp.num_states() + 4)) + input);
+    // In rationals: the smaller of 1 - gamma as stored and as given.
+    const Rational omg = std::min(Rational(1) - exact_rational(mdp.gamma), Rational(1) - mdp.exact_gamma());
+    const Rational v_max_q = exact_rational(r_max) / omg, factor = Rational(1) + Rational(2) / omg;
+    auto inherited = [&](const S& r) { return round_up<S>(exact_rational(r) * v_max_q * factor); };
+    e.value_input = inherited(e.rho);
+    e.value_input_rollout = inherited(rollout);
+    e.value_input_model = inherited(input);
+    const S one_minus_gamma = S(1) - mdp.gamma;
+    const S v_max = r_max / one_minus_gamma;
     e.value_scale = v_max + r_max;
   }
   return e;

@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mdp/limits.hpp"
@@ -44,14 +45,45 @@ RewardScale<S> reward_scale(const Mdp<S>& mdp);
 // A probability the kernel computes goes through at most L + 2 rounds of
 // products and sums (L the segment length), each sum of at most `fan_in`
 // terms, so its relative error is at most rho = u (L + 2)(fan_in + 3).
+// A value inherits the error of its solver's options: those of the model as
+// given (V*, the closed-loop values), those rolled out blind over the model
+// (V*_ac, V+_ac: sums over the model's own fan-in and states only) and those
+// built from the data's laws (rho), each a relative error r of the options'
+// laws, rewards and discounts, so the value moves by at most
+// r Vmax (1 + 2 / (1 - gamma)).
+enum class ValueSource { model, rollout, data };
+
+// The source of each value the analysis computes, by its report name: V* and
+// the closed-loop values on the model's own options, V*_ac and V+_ac on blind
+// roll-outs, the rest on the data's laws.
+inline ValueSource value_source(std::string_view value) {
+  if (value == "V*" || value == "V-bullet" || value == "V+_n") return ValueSource::model;
+  if (value == "V*_ac" || value == "V+_ac") return ValueSource::rollout;
+  if (value == "Vhat_ac" || value == "V_ac" || value == "V~_ac" || value == "Vhat+_ac" || value == "Vhat+_n")
+    return ValueSource::data;
+  throw std::logic_error("value_source: no value named " + std::string(value));
+}
+
 template <class S>
 struct ErrorModel {
-  S rho{0};          // relative error of a computed probability
-  S probability{0};  // absolute error of a computed TV, mass or share (eps_h, alpha, beta, determinism)
-  S value_input{0};  // error a value inherits from the rounding of the model's data: 2 r Vmax / (1 - gamma)
-  S value_scale{0};  // max |V*| + max |r|: the size of value-type constants
+  S rho{0};                  // relative error of a computed probability of the data
+  S probability{0};          // absolute error of a computed TV, mass or share (eps_h, alpha, beta, determinism)
+  S value_input{0};          // error a data-built value inherits from its options: rho Vmax (1 + 2 / (1 - gamma))
+  S value_input_rollout{0};  // the same for options rolled out blind over the model
+  S value_input_model{0};    // the same for the model's own options: its measured input rounding
+  S value_scale{0};          // max |V*| + max |r|: the size of value-type constants
   // A value computed by a solver with certified error `solver`.
-  S value(const S& solver) const { return solver + value_input; }
+  S value(const S& solver, ValueSource source = ValueSource::data) const {
+    switch (source) {
+      case ValueSource::model:
+        return solver + value_input_model;
+      case ValueSource::rollout:
+        return solver + value_input_rollout;
+      case ValueSource::data:
+        break;
+    }
+    return solver + value_input;
+  }
   // A value-type constant (theta_L, theta_G, delta_n, theta_h): a difference
   // of two expectations of values with error `v_error`, under computed laws.
   S value_constant(const S& v_error) const { return S(2) * v_error + S(4) * rho * value_scale; }

@@ -83,8 +83,8 @@ Truth through_ties(const Analysis<S>& a, bool fails) {
 }
 
 template <class S>
-S value_error(const Analysis<S>& a, const S& solver) {
-  return a.errors.value(solver);
+S value_error(const Analysis<S>& a, const S& solver, ValueSource source) {
+  return a.errors.value(solver, source);
 }
 
 template <class S>
@@ -102,8 +102,8 @@ Enclosed<S> reward_range(const Analysis<S>& a) {
 }
 
 template <class S>
-S gap_error(const Analysis<S>& a, const ExecutedValue<S>& e) {
-  return value_error(a, a.optimal.error_bound) + value_error(a, e.error_bound);
+S gap_error(const Analysis<S>& a, const ExecutedValue<S>& e, ValueSource source) {
+  return value_error(a, a.optimal.error_bound, value_source("V*")) + value_error(a, e.error_bound, source);
 }
 
 template <class S>

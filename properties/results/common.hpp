@@ -57,7 +57,7 @@ Truth through_ties(const Analysis<S>& a, bool fails);
 
 // The error of a value computed by a solver with certified error `solver`.
 template <class S>
-S value_error(const Analysis<S>& a, const S& solver);
+S value_error(const Analysis<S>& a, const S& solver, ValueSource source);
 
 // An interval's end has no constraint beyond its constants' own.
 template <class S>
@@ -94,7 +94,7 @@ auto gap_to_optimal(const Analysis<S>& a, const ExecutedValue<S>& e) {
 }
 
 template <class S>
-S gap_error(const Analysis<S>& a, const ExecutedValue<S>& e);
+S gap_error(const Analysis<S>& a, const ExecutedValue<S>& e, ValueSource source);
 
 // A row whose result needs a quantity that does not exist on this instance:
 // not evaluated, with the reason. Returns true when that is the case.
@@ -114,10 +114,10 @@ bool needs_missing(ResultRow<S>& row, const Analysis<S>& a, std::initializer_lis
                                                 const Analysis<S>& a);                                        \
   PREFIX template Hypothesis<S> chunk_support<S>(const Analysis<S>& a);                                       \
   PREFIX template Truth through_ties<S>(const Analysis<S>& a, bool fails);                                    \
-  PREFIX template S value_error<S>(const Analysis<S>& a, const S& solver);                                    \
+  PREFIX template S value_error<S>(const Analysis<S>& a, const S& solver, ValueSource source);                \
   PREFIX template S unbounded<S>();                                                                           \
   PREFIX template Enclosed<S> reward_range<S>(const Analysis<S>& a);                                          \
-  PREFIX template S gap_error<S>(const Analysis<S>& a, const ExecutedValue<S>& e);                            \
+  PREFIX template S gap_error<S>(const Analysis<S>& a, const ExecutedValue<S>& e, ValueSource source);        \
   PREFIX template bool needs_missing<S>(ResultRow<S> & row, const Analysis<S>& a,                             \
                                         std::initializer_list<const char*> quantities);
 OLC_FOR_EACH_SCALAR(OLC_COMMON_INSTANTIATIONS, extern)

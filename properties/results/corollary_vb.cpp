@@ -27,14 +27,15 @@ ResultRow<S> corollary_vb(const Analysis<S>& a) {
   bound.claim = "V* - V~_ac <= bound on supp(P_D*(s_t))";
   set_bound(bound, a, [&](const auto& g, const auto& x) { return bounds::corollary_vb(g, h, x[0]); },
             {*hypotheses.star_weak_olc.constant}, {hypotheses.star_weak_olc.error}, {S(0)}, {S(1)});
-  bound.actual_error = gap_error(a, a.v_tilde_ac);
+  bound.actual_error = gap_error(a, a.v_tilde_ac, value_source("V~_ac"));
   if (!evaluate_check(bound, star_support, hold, gap_to_optimal(a, a.v_tilde_ac)))
     row.not_evaluated = "no state in scope";
   row.checks.push_back(bound);
   if (a.have_chunks && a.has("V*_ac")) {
     Check<S> first;
     first.claim = "V* - V*_ac <= V* - V~_ac, i.e. V~_ac - V*_ac <= 0 (the first inequality)";
-    first.actual_error = value_error(a, a.v_tilde_ac.error_bound) + value_error(a, a.v_star_ac.error_bound);
+    first.actual_error = value_error(a, a.v_tilde_ac.error_bound, value_source("V~_ac")) +
+                         value_error(a, a.v_star_ac.error_bound, value_source("V*_ac"));
     evaluate_check(first, star_support, hold, [&](int s) {
       const auto i = static_cast<std::size_t>(s);
       return ValueRange<S>{a.v_tilde_ac.lo[i] - a.v_star_ac.V[i], a.v_tilde_ac.hi[i] - a.v_star_ac.V[i]};

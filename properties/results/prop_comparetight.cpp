@@ -11,8 +11,9 @@ ResultRow<S> prop_comparetight(const Analysis<S>& a) {
   row.statement = "V+_ac - V+_n = delta~_n / (1 - gamma) - sigma is attainable, with V* = V+_ac";
   if (needs_missing(row, a, {"V+_ac", "V+_n"})) return row;
   row.informational = true;
-  row.hypotheses = {constant_hypothesis<S>("D delta~_n-optimal (def:suboptdata-complete)", a.suboptimality.delta_tilde,
-                                           a.errors.value_constant(value_error(a, a.optimal.error_bound)))};
+  row.hypotheses = {
+      constant_hypothesis<S>("D delta~_n-optimal (def:suboptdata-complete)", a.suboptimality.delta_tilde,
+                             a.errors.value_constant(value_error(a, a.optimal.error_bound, value_source("V*"))))};
   Check<S> check;
   check.claim = "V+_ac - V+_n on supp(P_D*(s_t))";
   const auto& delta = row.hypotheses.front();
@@ -20,7 +21,8 @@ ResultRow<S> prop_comparetight(const Analysis<S>& a) {
             [&](const auto& g, const auto& x) { return bounds::comparetight(g, x[0], std::decay_t<decltype(g)>(0)); },
             {in_units(a, a.suboptimality.delta_tilde)}, {in_units(a, delta.error)}, {-unbounded<S>()},
             {unbounded<S>()});
-  check.actual_error = value_error(a, a.v_plus_ac.error_bound) + value_error(a, a.v_plus_n.error_bound);
+  check.actual_error = value_error(a, a.v_plus_ac.error_bound, value_source("V+_ac")) +
+                       value_error(a, a.v_plus_n.error_bound, value_source("V+_n"));
   evaluate_check(check, support_states(a.data_star.data), Truth::yes, [&](int s) {
     const auto i = static_cast<std::size_t>(s);
     return ValueRange<S>{a.v_plus_ac.lo[i] - a.v_plus_n.hi[i], a.v_plus_ac.hi[i] - a.v_plus_n.lo[i]};

@@ -22,7 +22,8 @@ ResultRow<S> thm_bcvbias(const Analysis<S>& a) {
   check.claim = "|V_ac - Vhat_ac| <= bound on supp(P_D(s_t))";
   set_bound(check, a, [&](const auto& g, const auto& x) { return bounds::bcvbias(g, h, x[0]); },
             {*hypotheses.weak_olc.constant}, {hypotheses.weak_olc.error}, {S(0)}, {S(1)});
-  check.actual_error = value_error(a, a.v_ac.error_bound) + value_error(a, a.vhat_ac_error);
+  check.actual_error = value_error(a, a.v_ac.error_bound, value_source("V_ac")) +
+                       value_error(a, a.vhat_ac_error, value_source("Vhat_ac"));
   evaluate_check(check, a.support, all_hold(row.hypotheses), [&](int s) {
     const auto i = static_cast<std::size_t>(s);
     const S vhat = a.vhat_ac.at(s);

@@ -11,7 +11,7 @@ ThmCompareHypotheses<S> thm_compare_hypotheses(const Analysis<S>& a) {
           hypothesis<S>("n > 1 (def:suboptdata)", n > 1 ? Truth::yes : Truth::no,
                         n > 1 ? std::string() : "n = " + std::to_string(n)),
           constant_hypothesis<S>("D delta_n-sub-optimal (def:suboptdata)", a.suboptimality.delta,
-                                 a.errors.value_constant(value_error(a, a.optimal.error_bound)))};
+                                 a.errors.value_constant(value_error(a, a.optimal.error_bound, value_source("V*"))))};
 }
 
 template <class S>
@@ -34,7 +34,8 @@ ResultRow<S> thm_compare(const Analysis<S>& a) {
   set_bound(check, a, [&](const auto& g, const auto& x) { return bounds::compare(g, h, n, x[0], x[1]); },
             {hypotheses.suboptact.eps, delta}, {hypotheses.suboptact.eps_error, delta_error}, {S(0), -unbounded<S>()},
             {S(1), unbounded<S>()});
-  check.actual_error = value_error(a, a.v_plus_ac.error_bound) + value_error(a, a.nstep.error_bound);
+  check.actual_error = value_error(a, a.v_plus_ac.error_bound, value_source("V+_ac")) +
+                       value_error(a, a.nstep.error_bound, value_source("Vhat+_n"));
   std::vector<int> in_scope;
   for (int s : support_states(a.data_star.data))
     if (a.nstep.V.count(s)) in_scope.push_back(s);

@@ -15,7 +15,7 @@ ResultRow<S> thm_lottery(const Analysis<S>& a) {
   row.hypotheses = {olc_constant("D", false, a.olc, a), chunk_support(a)};
   Check<S> check;
   check.claim = "V* - V+_ac on supp(P_D*(s_t))";
-  check.actual_error = gap_error(a, a.v_plus_ac);
+  check.actual_error = gap_error(a, a.v_plus_ac, value_source("V+_ac"));
   evaluate_check(check, support_states(a.data_star.data), Truth::yes, gap_to_optimal(a, a.v_plus_ac));
   if (check.witness >= 0 && gamma != S(0)) {
     check.bound = check.actual.hi;  // what the instance attains: a computed value, with its error

@@ -6,7 +6,7 @@ namespace olc::results {
 
 template <class S>
 ThmOptvarHypotheses<S> thm_optvar_hypotheses(const Analysis<S>& a) {
-  const S error = a.errors.value_constant(value_error(a, a.optimal.error_bound));
+  const S error = a.errors.value_constant(value_error(a, a.optimal.error_bound, value_source("V*")));
   ThmOptvarHypotheses<S> h{obeys_dynamics(a, false),
                            flagged_star_optimal(a),
                            {},
@@ -44,7 +44,7 @@ ResultRow<S> thm_optvar(const Analysis<S>& a) {
   check.claim = "V* - V-bullet <= bound on supp(P_D*(s_t)), D* the components flagged optimal";
   set_bound(check, a, [&](const auto& g, const auto& x) { return bounds::optvar_corrected(g, h, x[0], x[1]); },
             {theta_l, theta_g}, {error, error}, {S(0), S(0)}, {unbounded<S>(), unbounded<S>()});
-  check.actual_error = gap_error(a, a.v_bullet);
+  check.actual_error = gap_error(a, a.v_bullet, value_source("V-bullet"));
   row.note = "the bound as printed: " + to_text(a.scale.range * bounds::optvar(gamma, h, theta_l, theta_g));
   if (a.flagged.components.empty()) {
     row.not_evaluated = "no component flagged optimal: the theorem's decomposition has no D*";

@@ -37,8 +37,9 @@ ThmSsfBoundHypotheses<S> thm_ssf_bound_hypotheses(const Analysis<S>& a) {
                            state_name(a, mix.beta_high_state) + ") = " + to_text(mix.beta_high);
   }
   h.alpha = constant_hypothesis<S>("D alpha-open-loop mixed (eq:ssf-bound-c2)", mix.alpha, p);
-  h.shortcuts = constant_hypothesis<S>("M free of theta_h-stochastic shortcuts (def:ss)", a.shortcuts.theta,
-                                       a.errors.value_constant(value_error(a, a.optimal.error_bound)));
+  h.shortcuts =
+      constant_hypothesis<S>("M free of theta_h-stochastic shortcuts (def:ss)", a.shortcuts.theta,
+                             a.errors.value_constant(value_error(a, a.optimal.error_bound, value_source("V*"))));
   return h;
 }
 
@@ -57,7 +58,7 @@ ResultRow<S> thm_ssf_bound(const Analysis<S>& a) {
             {a.open_loop_mix.alpha, in_units(a, a.shortcuts.theta)},
             {hypotheses.alpha.error, in_units(a, hypotheses.shortcuts.error)}, {S(0), -unbounded<S>()},
             {S(1), unbounded<S>()});
-  check.actual_error = gap_error(a, a.v_bullet);
+  check.actual_error = gap_error(a, a.v_bullet, value_source("V-bullet"));
   if (a.open_loop_mix.star.components.empty())
     row.not_evaluated = "no D* component";
   else

@@ -33,7 +33,7 @@ ResultRow<S> thm_suboptact(const Analysis<S>& a) {
   Check<S> check;
   check.claim = "V* - V+_ac <= bound on supp(P_D*(s_t))";
   set_eps_bound(check, a, hypotheses, [&](const auto& g, const auto& eps) { return bounds::suboptact(g, h, eps); });
-  check.actual_error = gap_error(a, a.v_plus_ac);
+  check.actual_error = gap_error(a, a.v_plus_ac, value_source("V+_ac"));
   if (!evaluate_check(check, support_states(a.data_star.data), all_hold(row.hypotheses),
                       gap_to_optimal(a, a.v_plus_ac)))
     row.not_evaluated = "no state in scope";

@@ -32,7 +32,7 @@ ResultRow<S> thm_suboptdqc(const Analysis<S>& a) {
   check.claim = "V* - V-bullet <= bound on supp(P_D*(s_t))";
   set_eps_bound(check, a, hypotheses.suboptact,
                 [&](const auto& g, const auto& eps) { return bounds::suboptdqc(g, h, eps); });
-  check.actual_error = gap_error(a, a.v_bullet);
+  check.actual_error = gap_error(a, a.v_bullet, value_source("V-bullet"));
   if (!evaluate_check(check, support_states(a.data_star.data), all_hold(row.hypotheses), gap_to_optimal(a, a.v_bullet)))
     row.not_evaluated = "no state in scope";
   row.checks.push_back(check);

@@ -129,18 +129,23 @@ void compare_analyses(Enclosures& out, const Analysis<S>& f, const Analysis<Rati
   const int states = e.instance->mdp.num_states();
   for (int s = 0; s < states; ++s) {
     const auto i = static_cast<std::size_t>(s);
-    out.point("V*", f.optimal.V[i], f.errors.value(f.optimal.error_bound), e.optimal.V[i], v_scale);
+    out.point("V*", f.optimal.V[i], f.errors.value(f.optimal.error_bound, value_source("V*")), e.optimal.V[i], v_scale);
     if (auto it = e.vhat_ac.find(s); it != e.vhat_ac.end() && f.vhat_ac.count(s))
-      out.point("Vhat_ac", f.vhat_ac.at(s), f.errors.value(f.vhat_ac_error), it->second, v_scale);
+      out.point("Vhat_ac", f.vhat_ac.at(s), f.errors.value(f.vhat_ac_error, value_source("Vhat_ac")), it->second,
+                v_scale);
     if (auto it = e.fixed_point.V.find(s); it != e.fixed_point.V.end() && f.fixed_point.V.count(s))
-      out.point("Vhat+_ac", f.fixed_point.V.at(s), f.errors.value(f.fixed_point.error_bound), it->second, v_scale);
+      out.point("Vhat+_ac", f.fixed_point.V.at(s), f.errors.value(f.fixed_point.error_bound, value_source("Vhat+_ac")),
+                it->second, v_scale);
     if (auto it = e.nstep.V.find(s); it != e.nstep.V.end() && f.nstep.V.count(s))
-      out.point("Vhat+_n", f.nstep.V.at(s), f.errors.value(f.nstep.error_bound), it->second, v_scale);
+      out.point("Vhat+_n", f.nstep.V.at(s), f.errors.value(f.nstep.error_bound, value_source("Vhat+_n")), it->second,
+                v_scale);
     if (!e.v_star_ac.V.empty() && !f.v_star_ac.V.empty())
-      out.point("V*_ac", f.v_star_ac.V[i], f.errors.value(f.v_star_ac.error_bound), e.v_star_ac.V[i], v_scale);
+      out.point("V*_ac", f.v_star_ac.V[i], f.errors.value(f.v_star_ac.error_bound, value_source("V*_ac")),
+                e.v_star_ac.V[i], v_scale);
     auto executed = [&](const char* kind, const ExecutedValue<S>& x, const ExecutedValue<Rational>& y) {
       if (x.lo.empty() || y.lo.empty()) return;
-      out.interval(kind, x.lo[i], x.hi[i], f.errors.value(x.error_bound), y.lo[i], y.hi[i], v_scale);
+      out.interval(kind, x.lo[i], x.hi[i], f.errors.value(x.error_bound, value_source(kind)), y.lo[i], y.hi[i],
+                   v_scale);
     };
     executed("V_ac", f.v_ac, e.v_ac);
     if (star) executed("V~_ac", f.v_tilde_ac, e.v_tilde_ac);
