@@ -205,9 +205,17 @@ AlgorithmFixedPoint<S> algorithm_fixed_point(AlgorithmModel<S> model) {
     Rational residual(0);
     for (std::size_t i = 0; i < exact.states.size(); ++i)
       residual = std::max(residual, abs_value(step.V[i] - value[static_cast<std::size_t>(exact.states[i].state)]));
-    const Rational bound = residual / (Rational(1) - exact.discount);
-    // Rounded up into S: one relative ulp more than the nearest.
-    out.error_bound = from_rational<S>(bound) * (S(1) + S(4) * unit_roundoff<S>());
+    // The operator contracts by the discount times a critic law's total
+    // mass: a rounded law may sum to a little over 1.
+    Rational contraction = exact.discount;
+    for (const auto& state : exact.states)
+      for (const auto& key : state.critic) {
+        Rational mass(0);
+        for (const auto& [x, p] : key.nominal.next) mass += p;
+        contraction = std::max(contraction, key.nominal.discount * mass);
+      }
+    if (contraction >= 1) throw std::runtime_error("the algorithm's operator does not contract after rounding");
+    out.error_bound = round_up<S>(residual / (Rational(1) - contraction));
   }
   out.model = std::move(model);
   return out;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "mdp/random_instances.hpp"
+#include "solvers/algorithms.hpp"
 #include "solvers/optimal.hpp"
 
 using namespace olc;
@@ -31,7 +32,56 @@ void check_solver(const Mdp<Rational>& input, const char* scalar, int& compared,
   }
 }
 
+// The algorithms' a posteriori bound (solvers/algorithms.cpp) the same way:
+// the floating fixed point against the exact fixed point of the very same
+// stored model (the operator contracts, so that one is unique whatever pieces
+// the two runs found).
+template <class S>
+void check_algorithm(const Instance<Rational>& input, Algorithm algorithm, int& compared) {
+  const auto floating = convert_instance<S>(input);
+  AlgorithmParameters p;
+  p.h = input.h, p.h_a = 1, p.n = input.n;
+  p.kappa_d = Rational(9, 10), p.kappa_b = Rational(7, 10), p.best_of = 3;
+  const auto f = run_algorithm(floating.mdp, floating.data, algorithm, p);
+  if (f.not_evaluated) return;
+  const auto same_model =
+      detail::convert_model<Rational>(f.fixed_point.model, [](const S& x) { return exact_rational(x); });
+  const auto e = algorithm_fixed_point(same_model);
+  const Rational bound = exact_rational(f.fixed_point.error_bound);
+  for (std::size_t s = 0; s < e.V.size(); ++s) {
+    ++compared;
+    EXPECT_LE(abs_value(exact_rational(f.fixed_point.V[s]) - e.V[s]), bound)
+        << algorithm_name(algorithm) << " gamma " << input.mdp.gamma << " state " << s << ": floating "
+        << to_text(f.fixed_point.V[s]) << ", exact " << to_text(e.V[s]) << ", certified error "
+        << to_text(f.fixed_point.error_bound);
+  }
+}
+
 }  // namespace
+
+TEST(CertifiedError, ContainsTheAlgorithmsWholeErrorNearGammaOne) {
+  int compared = 0;
+  // Not closer to 1: the algorithms' warm start iterates in double (about
+  // 1 / (1 - gamma) sweeps, seconds an instance at 1 - 10^-5).
+  for (const Rational& gamma : {Rational(99, 100), Rational(999, 1000)})
+    for (std::uint64_t seed = 0; seed < 20; ++seed) {
+      random::RandomInstanceOptions o;
+      o.gamma = gamma;
+      o.max_states = 4;
+      const auto instance = random::random_instance(seed, o);
+      for (Algorithm a : all_algorithms) {
+        try {
+          check_algorithm<double>(instance, a, compared);
+        } catch (const std::runtime_error&) {
+          // value iteration in double may give up near gamma = 1: no bound to check
+        }
+        Mpfr::default_precision(50);
+        check_algorithm<Mpfr>(instance, a, compared);
+      }
+    }
+  EXPECT_GE(compared, 300);
+  std::cout << "[certified error] algorithms: " << compared << " values compared\n";
+}
 
 TEST(CertifiedError, ContainsTheSolversWholeErrorNearGammaOne) {
   int compared = 0;
