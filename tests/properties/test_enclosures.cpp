@@ -222,6 +222,12 @@ std::map<std::string, Enclosures> run(int seeds, std::map<std::string, int>& in_
   return by_scalar;
 }
 
+bool is_model_value(const std::string& kind) {
+  for (const char* v : {"V*", "V-bullet", "V+_n"})
+    if (kind == v) return value_source(kind) == ValueSource::model;
+  return false;
+}
+
 }  // namespace
 
 TEST(Enclosures, ExactValuesLieWithinTheFloatingErrorBounds) {
@@ -247,6 +253,11 @@ TEST(Enclosures, ExactValuesLieWithinTheFloatingErrorBounds) {
   for (const auto& [scalar, enclosures] : by_scalar)
     for (const auto& [kind, t] : enclosures.tallies()) {
       EXPECT_EQ(t.outside, 0) << scalar << " " << kind;
+      // Useful, not only sound: where the error comes from the model alone
+      // (value_source: the model's own options) the stated error is within
+      // 100 times the largest one observed (docs/verdicts.md, "How wide").
+      if (is_model_value(kind) && t.observed > 0)
+        EXPECT_LE(t.stated, 100 * t.observed) << scalar << " " << kind << ": the enclosure is needlessly wide";
       std::cout << "[enclosures] " << scalar << " " << std::left << std::setw(28) << kind << " " << std::setw(6)
                 << t.compared << " outside " << t.outside << " observed " << std::setw(12) << to_double(t.observed)
                 << " stated " << to_double(t.stated) << " ratio "
