@@ -102,7 +102,7 @@ ImplicitMax<S> expectile(const std::vector<S>& x, const std::vector<S>& w, const
 }
 
 template <class S>
-std::size_t lower_quantile(const std::vector<S>& x, const std::vector<S>& w, const S& kappa) {
+std::size_t quantile(const std::vector<S>& x, const std::vector<S>& w, const S& kappa, QuantileTie tie) {
   const std::size_t m = x.size();
   std::size_t arg = 0;
   if (kappa == S(1)) {
@@ -120,7 +120,7 @@ std::size_t lower_quantile(const std::vector<S>& x, const std::vector<S>& w, con
     cumulative += w[order[j]];
     // The whole run of equal values counts: F(v) includes every atom at v.
     if (j + 1 < m && x[order[j + 1]] == x[order[j]]) continue;
-    if (cumulative >= target) return order[j];
+    if (tie == QuantileTie::lower ? cumulative >= target : cumulative > target) return order[j];
   }
   return order[m - 1];
 }
@@ -187,7 +187,12 @@ AlgorithmFixedPoint<S> algorithm_fixed_point(AlgorithmModel<S> model) {
     } else {
       consistent = out.step.pieces == pieces;
     }
-    if (consistent) break;
+    if (consistent) {
+      if constexpr (is_exact<S>())
+        out.quantile_tie =
+            std::any_of(out.step.quantile_tie.begin(), out.step.quantile_tie.end(), [](char t) { return t; });
+      break;
+    }
     if (round >= 50) {
       if constexpr (is_exact<S>())
         throw std::runtime_error("the algorithm's exact fixed point was not found in 50 rounds of pieces");
@@ -202,6 +207,7 @@ AlgorithmFixedPoint<S> algorithm_fixed_point(AlgorithmModel<S> model) {
     std::vector<Rational> value;
     for (const auto& v : out.V) value.push_back(exact_rational(v));
     auto step = apply_algorithm_operator(exact, value);
+    out.quantile_tie = std::any_of(step.quantile_tie.begin(), step.quantile_tie.end(), [](char t) { return t; });
     Rational residual(0);
     for (std::size_t i = 0; i < exact.states.size(); ++i)
       residual = std::max(residual, abs_value(step.V[i] - value[static_cast<std::size_t>(exact.states[i].state)]));
@@ -292,14 +298,25 @@ std::vector<std::vector<Option<S>>> policy_options(const Mdp<S>& mdp, const Algo
   return covered;
 }
 
+namespace detail {
+
 template <class S>
-AlgorithmResult<S> run_algorithm(const Mdp<S>& mdp, const DataDistribution<S>& data, Algorithm algorithm,
-                                 const AlgorithmParameters& parameters, std::uint64_t max_nodes) {
+std::vector<int> start_states(const AlgorithmResult<S>& r) {
+  std::vector<int> out;
+  for (const auto& st : r.fixed_point.model.states) out.push_back(st.state);
+  return out;
+}
+
+// One reading: the fixed point, the policy and its true value.
+template <class S>
+AlgorithmResult<S> run_one_reading(const Mdp<S>& mdp, const DataDistribution<S>& data, Algorithm algorithm,
+                                   const AlgorithmParameters& parameters, std::uint64_t max_nodes) {
   AlgorithmResult<S> r;
   r.algorithm = algorithm;
   r.shape = algorithm_shape(algorithm, parameters);
   auto model = algorithm_model(mdp, data, r.shape, from_rational<S>(parameters.kappa_d),
                                from_rational<S>(parameters.kappa_b), parameters.max_chunks, algorithm_name(algorithm));
+  model.quantile_tie = parameters.quantile_tie;
   r.fixed_point = algorithm_fixed_point(std::move(model));
   // Q^P = r + gamma^m E V, expectile 1-Lipschitz: its error is at most gamma^m times V's.
   const S qp_error = r.fixed_point.model.discount * r.fixed_point.error_bound;
@@ -312,9 +329,40 @@ AlgorithmResult<S> run_algorithm(const Mdp<S>& mdp, const DataDistribution<S>& d
     r.policy.emplace(st.state, std::move(law));
   }
   const auto covered = policy_options(mdp, r, parameters.best_of);
-  r.executed = r.shape.executed == 1
-                   ? executed_value(mdp, covered)
-                   : chunk_executed_value(mdp, r.shape.executed, covered, max_nodes, algorithm_name(algorithm));
+  r.executed = r.shape.executed == 1 ? executed_value(mdp, covered)
+                                     : chunk_executed_value(mdp, r.shape.executed, covered, max_nodes,
+                                                            algorithm_name(algorithm), parameters.uncovered);
+  // The other completion of uncovered states (a single action is both when executed = 1).
+  if (r.shape.executed > 1 && !r.executed.uncovered.empty()) {
+    auto other = chunk_executed_value(mdp, r.shape.executed, covered, max_nodes, algorithm_name(algorithm),
+                                      other_completion(parameters.uncovered));
+    r.other_uncovered_completion = other_completion(parameters.uncovered);
+    if (values_differ(r.executed, other, start_states(r))) r.other_uncovered = std::move(other);
+  }
+  return r;
+}
+
+}  // namespace detail
+
+template <class S>
+AlgorithmResult<S> run_algorithm(const Mdp<S>& mdp, const DataDistribution<S>& data, Algorithm algorithm,
+                                 const AlgorithmParameters& parameters, std::uint64_t max_nodes) {
+  auto r = detail::run_one_reading(mdp, data, algorithm, parameters, max_nodes);
+  // Without a tie at the fixed point both quantile readings have it as their
+  // (unique) fixed point; with one, the other reading is solved too.
+  if (r.fixed_point.quantile_tie) {
+    auto other_parameters = parameters;
+    other_parameters.quantile_tie =
+        parameters.quantile_tie == QuantileTie::lower ? QuantileTie::upper : QuantileTie::lower;
+    auto other = detail::run_one_reading(mdp, data, algorithm, other_parameters, max_nodes);
+    const auto starts = detail::start_states(r);
+    bool differ = values_differ(r.executed, other.executed, starts);
+    const S tolerance = S(2) * (r.fixed_point.error_bound + other.fixed_point.error_bound);
+    for (int s : starts)
+      differ = differ || abs_value(r.fixed_point.V[static_cast<std::size_t>(s)] -
+                                   other.fixed_point.V[static_cast<std::size_t>(s)]) > tolerance;
+    if (differ) r.other_quantile_tie = std::make_shared<const AlgorithmResult<S>>(std::move(other));
+  }
   return r;
 }
 

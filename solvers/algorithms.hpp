@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -63,6 +64,17 @@ inline const char* algorithm_name(Algorithm a) {
   return "?";
 }
 
+// Where F(v) = kappa_b exactly, eq:imp-backup's quantile loss is minimised by
+// the whole interval between v and the next atom; the paper does not say
+// which end (docs/algorithms.md). lower: v; upper: the next atom.
+enum class QuantileTie { lower, upper };
+inline const char* quantile_tie_name(QuantileTie t) { return t == QuantileTie::lower ? "lower" : "upper"; }
+inline std::optional<QuantileTie> parse_quantile_tie(const std::string& text) {
+  if (text == "lower") return QuantileTie::lower;
+  if (text == "upper") return QuantileTie::upper;
+  return std::nullopt;
+}
+
 struct AlgorithmParameters {
   int h = 1;                        // critic chunk length
   int h_a = 1;                      // policy (partial) chunk length, 1 <= h_a <= h
@@ -70,6 +82,8 @@ struct AlgorithmParameters {
   Rational kappa_d{1}, kappa_b{1};  // in (0, 1]; 1: the hard in-support maximum
   std::uint64_t best_of = 0;        // N of best-of-N; 0: N = infinity (the argmax)
   std::uint64_t max_chunks = Limits{}.max_chunks;
+  QuantileTie quantile_tie = QuantileTie::lower;
+  Completion uncovered = Completion::chunk;  // where execution leaves the data's start states
 };
 
 // N of best-of-N as written: 1 to 100000, or "inf" (0 in best_of).
@@ -138,6 +152,7 @@ template <class S>
 struct AlgorithmModel {
   AlgorithmShape shape;
   S discount{1}, kappa_d{1}, kappa_b{1};
+  QuantileTie quantile_tie = QuantileTie::lower;
   int num_states = 0;
   std::vector<AlgorithmStateModel<S>> states;  // the support, ascending
 };
@@ -205,12 +220,18 @@ struct ImplicitMax {
 template <class S>
 ImplicitMax<S> expectile(const std::vector<S>& x, const std::vector<S>& w, const S& kappa);
 
-// The lower kappa-quantile inf{v : F(v) >= kappa} of sum_i w_i delta_{x_i}
-// (the smallest minimiser of eq:imp-backup's quantile loss), as the index of
-// an atom attaining it; kappa = 1: the maximum. Weights are normalised by
-// their sum.
+// The kappa-quantile of sum_i w_i delta_{x_i} as the index of an atom
+// attaining it: lower inf{v : F(v) >= kappa} (the smallest minimiser of
+// eq:imp-backup's quantile loss), upper inf{v : F(v) > kappa} (the largest);
+// they differ only where F(v) = kappa exactly. kappa = 1: the maximum.
+// Weights are normalised by their sum.
 template <class S>
-std::size_t lower_quantile(const std::vector<S>& x, const std::vector<S>& w, const S& kappa);
+std::size_t quantile(const std::vector<S>& x, const std::vector<S>& w, const S& kappa, QuantileTie tie);
+
+template <class S>
+std::size_t lower_quantile(const std::vector<S>& x, const std::vector<S>& w, const S& kappa) {
+  return quantile(x, w, kappa, QuantileTie::lower);
+}
 
 // The operator's active pieces: per start state, per policy key, the
 // expectile's sides over its completions, and the quantile's atom.
@@ -228,6 +249,9 @@ struct AlgorithmStep {
   std::vector<std::vector<S>> Q, QP;
   std::vector<S> V;  // per entry of model.states
   AlgorithmPieces pieces;
+  // Per entry of model.states: F(V) = kappa_b exactly, so the two ends of the
+  // quantile's minimisers differ there (QuantileTie).
+  std::vector<char> quantile_tie;
 };
 
 template <class S>
@@ -235,7 +259,7 @@ AlgorithmStep<S> apply_algorithm_operator(const AlgorithmModel<S>& model, const 
   AlgorithmStep<S> out;
   const std::size_t n = model.states.size();
   out.Q.resize(n), out.QP.resize(n), out.V.resize(n);
-  out.pieces.side.resize(n), out.pieces.atom.resize(n);
+  out.pieces.side.resize(n), out.pieces.atom.resize(n), out.quantile_tie.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& st = model.states[i];
     for (const auto& k : st.critic) out.Q[i].push_back(option_value(k.nominal, value));
@@ -251,8 +275,12 @@ AlgorithmStep<S> apply_algorithm_operator(const AlgorithmModel<S>& model, const 
       out.pieces.side[i].push_back(std::move(e.side));
       weights.push_back(p.probability);
     }
-    const std::size_t atom = lower_quantile(out.QP[i], weights, model.kappa_b);
+    const std::size_t atom = quantile(out.QP[i], weights, model.kappa_b, model.quantile_tie);
+    const std::size_t other =
+        quantile(out.QP[i], weights, model.kappa_b,
+                 model.quantile_tie == QuantileTie::lower ? QuantileTie::upper : QuantileTie::lower);
     out.pieces.atom[i] = static_cast<int>(atom);
+    out.quantile_tie[i] = out.QP[i][other] != out.QP[i][atom];
     out.V[i] = out.QP[i][atom];
   }
   return out;
@@ -292,6 +320,7 @@ AlgorithmModel<To> convert_model(const AlgorithmModel<From>& in, Convert convert
   AlgorithmModel<To> out;
   out.shape = in.shape;
   out.discount = convert(in.discount), out.kappa_d = convert(in.kappa_d), out.kappa_b = convert(in.kappa_b);
+  out.quantile_tie = in.quantile_tie;
   out.num_states = in.num_states;
   for (const auto& st : in.states) {
     AlgorithmStateModel<To> t;
@@ -319,6 +348,10 @@ struct AlgorithmFixedPoint {
   // defining equations exactly.
   S error_bound{0};
   int piece_rounds = 0;  // linear solves until the pieces were consistent
+  // Some start state has F(V) = kappa_b exactly (in the floating modes: on the
+  // instance as rounded, at the computed V): the other QuantileTie reading
+  // has another fixed point. Otherwise V is the fixed point of both.
+  bool quantile_tie = false;
 };
 
 // The fixed point of the algorithm's operator on `model`. Exact mode throws
@@ -371,6 +404,13 @@ struct AlgorithmResult {
   bool order_certain = true;                 // every state's ExtractedPolicy::order_certain
   // Where it does not exist on this instance (executed values then empty).
   std::optional<std::string> not_evaluated;
+  // The other readings where the paper is silent, kept only where they give
+  // other values at a start state (docs/algorithms.md): the other end of the
+  // quantile's minimisers (its whole result), and the true value with the
+  // other completion of uncovered states.
+  std::shared_ptr<const AlgorithmResult> other_quantile_tie;
+  std::optional<ExecutedValue<S>> other_uncovered;
+  Completion other_uncovered_completion = Completion::action;
   const AlgorithmStateModel<S>& at(int state) const {
     for (const auto& st : fixed_point.model.states)
       if (st.state == state) return st;
@@ -402,7 +442,8 @@ std::vector<AlgorithmResult<S>> run_algorithms(const Mdp<S>& mdp, const DataDist
                                                        const AlgorithmShape& shape, const S& kappa_d,                 \
                                                        const S& kappa_b, std::uint64_t max_chunks, const char* what); \
   PREFIX template ImplicitMax<S> expectile<S>(const std::vector<S>& x, const std::vector<S>& w, const S& kappa);      \
-  PREFIX template std::size_t lower_quantile<S>(const std::vector<S>& x, const std::vector<S>& w, const S& kappa);    \
+  PREFIX template std::size_t quantile<S>(const std::vector<S>& x, const std::vector<S>& w, const S& kappa,           \
+                                          QuantileTie tie);                                                           \
   PREFIX template SemiMdp<S> piece_model<S>(const AlgorithmModel<S>& model, const AlgorithmPieces& pieces);           \
   PREFIX template std::vector<S> solve_pieces<S>(const AlgorithmModel<S>& model, const AlgorithmPieces& pieces);      \
   PREFIX template std::vector<S> spread<S>(const AlgorithmModel<S>& model, const std::vector<S>& per_start);          \

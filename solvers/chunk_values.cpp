@@ -67,7 +67,7 @@ std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution
 
 template <class S>
 ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
-                                           std::uint64_t max_nodes, const char* what) {
+                                           std::uint64_t max_nodes, const char* what, Completion completion) {
   std::vector<std::vector<Option<S>>> covered(static_cast<std::size_t>(mdp.num_states()));
   const S gh = power(mdp.gamma, h);
   const auto support = support_states(data);
@@ -76,7 +76,7 @@ ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribu
     return Option<S>{detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])};
   });
   for (std::size_t i = 0; i < support.size(); ++i) covered[static_cast<std::size_t>(support[i])].push_back(options[i]);
-  return chunk_executed_value(mdp, h, covered, max_nodes, what);
+  return chunk_executed_value(mdp, h, covered, max_nodes, what, completion);
 }
 
 template <class S>

@@ -54,7 +54,7 @@ std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution
 template <class S>
 ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
                                            std::uint64_t max_nodes = Limits{}.max_prefix_nodes(),
-                                           const char* what = "V_ac");
+                                           const char* what = "V_ac", Completion completion = Completion::chunk);
 
 template <class S>
 struct ChunkEntry {
@@ -129,7 +129,8 @@ NStepFixedPoint<S> nstep_fixed_point(const Mdp<S>& mdp, const DataDistribution<S
   PREFIX template std::map<int, S> behaviour_chunk_value<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, \
                                                             S* error_bound);                                           \
   PREFIX template ExecutedValue<S> cloned_chunk_policy_value<S>(const Mdp<S>& mdp, const DataDistribution<S>& data,    \
-                                                                int h, std::uint64_t max_nodes, const char* what);     \
+                                                                int h, std::uint64_t max_nodes, const char* what,      \
+                                                                Completion completion);                                \
   PREFIX template ChunkedFixedPoint<S> chunked_fixed_point<S>(const Mdp<S>& mdp, const DataDistribution<S>& data,      \
                                                               int h, std::uint64_t max_chunks);                        \
   PREFIX template OptimalChunkValues<S> optimal_chunk_value<S>(const Mdp<S>& mdp, int h, std::uint64_t max_nodes);     \

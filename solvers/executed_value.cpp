@@ -80,7 +80,9 @@ ExecutedValue<S> executed_value(const Mdp<S>& mdp, const std::vector<std::vector
 
 template <class S>
 ExecutedValue<S> chunk_executed_value(const Mdp<S>& mdp, int h, const std::vector<std::vector<Option<S>>>& given,
-                                      std::uint64_t max_nodes, const char* what) {
+                                      std::uint64_t max_nodes, const char* what, Completion completion) {
+  // A single action where uncovered: the primitive semi-MDP with the chunk options where covered.
+  if (completion == Completion::action) return executed_value(mdp, given);
   const auto covered = detail::with_terminal_states(mdp, given, power(mdp.gamma, h));
   bool all_covered = true;
   for (const auto& options : covered) all_covered = all_covered && !options.empty();
@@ -115,7 +117,7 @@ ExecutedValue<S> closed_loop_value(const Mdp<S>& mdp, const std::map<int, std::v
 
 template <class S>
 ExecutedValue<S> chunk_policy_value(const Mdp<S>& mdp, const std::map<int, std::vector<std::vector<int>>>& chunks,
-                                    int h, std::uint64_t max_nodes) {
+                                    int h, std::uint64_t max_nodes, Completion completion) {
   std::vector<std::vector<Option<S>>> covered(static_cast<std::size_t>(mdp.num_states()));
   for (const auto& [s, list] : chunks)
     for (const auto& chunk : list) {
@@ -127,7 +129,7 @@ ExecutedValue<S> chunk_policy_value(const Mdp<S>& mdp, const std::map<int, std::
       covered[static_cast<std::size_t>(s)].push_back(std::move(*o));
     }
   if (h == 0) throw std::logic_error("chunk_policy_value: no chunk and no chunk length");
-  return chunk_executed_value(mdp, h, covered, max_nodes, "V+_ac");
+  return chunk_executed_value(mdp, h, covered, max_nodes, "V+_ac", completion);
 }
 
 OLC_FOR_EACH_SCALAR(OLC_EXECUTED_VALUE_INSTANTIATIONS, )

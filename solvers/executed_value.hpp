@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <optional>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "mdp/limits.hpp"
@@ -20,6 +22,20 @@
 #include "solvers/optimal.hpp"
 
 namespace olc {
+
+// How a chunk policy goes on at a state the data never starts from, where
+// the paper is silent (docs/values.md): a whole chunk of the executed length
+// played blind (the default), or a single action, then the policy again.
+enum class Completion { chunk, action };
+inline const char* completion_name(Completion c) { return c == Completion::chunk ? "chunk" : "action"; }
+inline std::optional<Completion> parse_completion(const std::string& text) {
+  if (text == "chunk") return Completion::chunk;
+  if (text == "action") return Completion::action;
+  return std::nullopt;
+}
+inline Completion other_completion(Completion c) {
+  return c == Completion::chunk ? Completion::action : Completion::chunk;
+}
 
 template <class S>
 struct ExecutedValue {
@@ -63,12 +79,26 @@ ExecutedValue<S> executed_value(const Mdp<S>& mdp, const std::vector<std::vector
 
 // A chunk policy executed open-loop in chunks: covered[s] lists its chunk
 // options at s (ties); at every uncovered state any chunk of A^h executed
-// blind (solvers/chunk_choice.hpp): [lo, hi] are the min and max over those
-// completions. Throws UndefinedQuantity where an uncovered state has no
-// blind-executable chunk, ChunkLimitError past `max_nodes` prefixes.
+// blind (solvers/chunk_choice.hpp), or with Completion::action any single
+// action: [lo, hi] are the min and max over those completions. Throws
+// UndefinedQuantity where an uncovered state has no blind-executable chunk,
+// ChunkLimitError past `max_nodes` prefixes.
 template <class S>
 ExecutedValue<S> chunk_executed_value(const Mdp<S>& mdp, int h, const std::vector<std::vector<Option<S>>>& given,
-                                      std::uint64_t max_nodes, const char* what);
+                                      std::uint64_t max_nodes, const char* what,
+                                      Completion completion = Completion::chunk);
+
+// Whether two values of one policy differ at one of `states` (their ends,
+// beyond twice their certified errors in the floating modes).
+template <class S>
+bool values_differ(const ExecutedValue<S>& a, const ExecutedValue<S>& b, const std::vector<int>& states) {
+  const S tolerance = S(2) * (a.error_bound + b.error_bound);
+  for (int s : states) {
+    const auto i = static_cast<std::size_t>(s);
+    if (abs_value(a.lo[i] - b.lo[i]) > tolerance || abs_value(a.hi[i] - b.hi[i]) > tolerance) return true;
+  }
+  return false;
+}
 
 // A closed-loop policy: at each covered state one of the listed actions
 // (several on ties); elsewhere any action.
@@ -81,19 +111,21 @@ ExecutedValue<S> closed_loop_value(const Mdp<S>& mdp, const std::map<int, std::v
 // InputError for a listed chunk that cannot be executed blind.
 template <class S>
 ExecutedValue<S> chunk_policy_value(const Mdp<S>& mdp, const std::map<int, std::vector<std::vector<int>>>& chunks,
-                                    int h = 0, std::uint64_t max_nodes = Limits{}.max_prefix_nodes());
+                                    int h = 0, std::uint64_t max_nodes = Limits{}.max_prefix_nodes(),
+                                    Completion completion = Completion::chunk);
 
 // Compiled once per scalar in solvers/executed_value.cpp.
-#define OLC_EXECUTED_VALUE_INSTANTIATIONS(PREFIX, S)                                                         \
-  PREFIX template ExecutedValue<S> executed_value<S>(const Mdp<S>& mdp,                                      \
-                                                     const std::vector<std::vector<Option<S>>>& given);      \
-  PREFIX template ExecutedValue<S> chunk_executed_value<S>(const Mdp<S>& mdp, int h,                         \
-                                                           const std::vector<std::vector<Option<S>>>& given, \
-                                                           std::uint64_t max_nodes, const char* what);       \
-  PREFIX template ExecutedValue<S> closed_loop_value<S>(const Mdp<S>& mdp,                                   \
-                                                        const std::map<int, std::vector<int>>& actions);     \
-  PREFIX template ExecutedValue<S> chunk_policy_value<S>(                                                    \
-      const Mdp<S>& mdp, const std::map<int, std::vector<std::vector<int>>>& chunks, int h, std::uint64_t max_nodes);
+#define OLC_EXECUTED_VALUE_INSTANTIATIONS(PREFIX, S)                                                                 \
+  PREFIX template ExecutedValue<S> executed_value<S>(const Mdp<S>& mdp,                                              \
+                                                     const std::vector<std::vector<Option<S>>>& given);              \
+  PREFIX template ExecutedValue<S> chunk_executed_value<S>(                                                          \
+      const Mdp<S>& mdp, int h, const std::vector<std::vector<Option<S>>>& given, std::uint64_t max_nodes,           \
+      const char* what, Completion completion);                                                                      \
+  PREFIX template ExecutedValue<S> closed_loop_value<S>(const Mdp<S>& mdp,                                           \
+                                                        const std::map<int, std::vector<int>>& actions);             \
+  PREFIX template ExecutedValue<S> chunk_policy_value<S>(const Mdp<S>& mdp,                                          \
+                                                         const std::map<int, std::vector<std::vector<int>>>& chunks, \
+                                                         int h, std::uint64_t max_nodes, Completion completion);
 OLC_FOR_EACH_SCALAR(OLC_EXECUTED_VALUE_INSTANTIATIONS, extern)
 
 }  // namespace olc

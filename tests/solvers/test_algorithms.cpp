@@ -353,3 +353,116 @@ TEST(Algorithms, MpfrWithinItsCertifiedBound) {
 }
 
 }  // namespace test_algorithms
+
+// The readings where the paper is silent (docs/algorithms.md, "Readings").
+namespace test_algorithms {
+namespace {
+
+Instance<Rational> test_instance(const std::string& name) {
+  return read_instance_file(std::string(OLC_SOURCE_DIR) + "/tests/solvers/instances/" + name);
+}
+
+}  // namespace
+}  // namespace test_algorithms
+
+TEST(ImplicitMaximum, QuantileTieEnds) {
+  // {3 (1/2), 1 (1/2)}: F(1) = 1/2, so at kappa = 1/2 every t in [1, 3]
+  // minimises the quantile loss: lower 1, upper 3; at kappa = 3/5 both are 3.
+  std::vector<Rational> x{3, 1}, w{Rational(1, 2), Rational(1, 2)};
+  EXPECT_EQ(quantile(x, w, Rational(1, 2), QuantileTie::lower), 1u);
+  EXPECT_EQ(quantile(x, w, Rational(1, 2), QuantileTie::upper), 0u);
+  EXPECT_EQ(quantile(x, w, Rational(3, 5), QuantileTie::upper), 0u);
+  EXPECT_EQ(quantile(x, w, Rational(1), QuantileTie::upper), 0u);
+  // Unnormalised weights {1, 2, 1} on {0, 1, 2}: F(0) = 1/4, F(1) = 3/4.
+  std::vector<Rational> y{0, 1, 2}, v{1, 2, 1};
+  EXPECT_EQ(quantile(y, v, Rational(1, 4), QuantileTie::lower), 0u);
+  EXPECT_EQ(quantile(y, v, Rational(1, 4), QuantileTie::upper), 1u);
+  EXPECT_EQ(quantile(y, v, Rational(3, 4), QuantileTie::upper), 2u);
+  EXPECT_EQ(quantile(y, v, Rational(1, 2), QuantileTie::upper), 1u);
+}
+
+// tests/solvers/instances/quantile_tie.json, gamma = 1/2, h = n = 1, kappa_b
+// = 1/2, D plays each action with probability 1/2 at the start states X, Y:
+// Y: c -> T pays 0, d -> T pays 1; X: a -> Y pays 0, b -> T pays 1/4.
+//   Q(Y, c) = 0, Q(Y, d) = 1: F(0) = 1/2 = kappa_b, V(Y) = 0 (lower) or 1 (upper).
+//   Q(X, a) = V(Y)/2 = 0 or 1/2, Q(X, b) = 1/4: again F = 1/2 at the smaller,
+//   V(X) = min = 0 (lower) or max = 1/2 (upper).
+// The argmax (N = inf): d at Y (true 1) both; at X b (true 1/4, lower) or a
+// (true d at Y halved: 1/2, upper). At kappa_b = 3/5 no F reaches it at an
+// atom below the top: V(Y) = 1, V(X) = max(1/2, 1/4) = 1/2, one reading.
+TEST(AlgorithmReadings, QuantileTieByHand) {
+  const auto instance = test_algorithms::test_instance("quantile_tie.json");
+  const int X = 0, Y = 1;
+  for (Algorithm algorithm : all_algorithms) {
+    SCOPED_TRACE(algorithm_name(algorithm));
+    auto p = test_algorithms::parameters(instance, 1, 1, Rational(1, 2));
+    for (QuantileTie tie : {QuantileTie::lower, QuantileTie::upper}) {
+      p.quantile_tie = tie;
+      const auto r = run_algorithm(instance.mdp, instance.data, algorithm, p);
+      const bool lower = tie == QuantileTie::lower;
+      EXPECT_TRUE(r.fixed_point.quantile_tie);
+      EXPECT_EQ(r.fixed_point.V[Y], lower ? Rational(0) : Rational(1));
+      EXPECT_EQ(r.fixed_point.V[X], lower ? Rational(0) : Rational(1, 2));
+      ASSERT_TRUE(r.executed.exact_at(X));
+      EXPECT_EQ(r.executed.lo[X], lower ? Rational(1, 4) : Rational(1, 2));
+      EXPECT_EQ(r.executed.lo[Y], Rational(1));
+      // The other end, reported beside it.
+      ASSERT_TRUE(r.other_quantile_tie);
+      EXPECT_EQ(r.other_quantile_tie->fixed_point.V[X], lower ? Rational(1, 2) : Rational(0));
+      EXPECT_EQ(r.other_quantile_tie->executed.lo[X], lower ? Rational(1, 2) : Rational(1, 4));
+    }
+    p.kappa_b = Rational(3, 5);
+    for (QuantileTie tie : {QuantileTie::lower, QuantileTie::upper}) {
+      p.quantile_tie = tie;
+      const auto r = run_algorithm(instance.mdp, instance.data, algorithm, p);
+      EXPECT_FALSE(r.fixed_point.quantile_tie);
+      EXPECT_FALSE(r.other_quantile_tie);
+      EXPECT_EQ(r.fixed_point.V[Y], Rational(1));
+      EXPECT_EQ(r.fixed_point.V[X], Rational(1, 2));
+    }
+  }
+}
+
+// tests/solvers/instances/uncovered_completion.json, gamma = 1/2, h = n = 2,
+// D starts at X only and plays a, then g at Y1 and b at Y2 (s_{t+2} = T).
+// QC's critic: Q(X, (a, g)) = gamma 1 = 1/2 (Y1 given the chunk), Q(X, (a, b))
+// = 0, so it plays (a, g) blind: from Y2, g reaches U (probability 1/2), where
+// the data never starts. With W = V(U):  V(X) = 1/2 gamma 1 + 1/2 gamma^2 W
+// = 1/4 + W/8.
+//   chunk: any 2-chunk from U, blind: (a, e) pays gamma r(X, e) = 1/2, the most
+//     ((a, a) ends at Y1, Y2 with at most (1/8)(1 + 1/4)); (b, .) pays 0, the
+//     least. V(X) in [1/4, 1/4 + 1/16] = [1/4, 5/16].
+//   action: at U one action, then QC's chunk at X: W = max(gamma V(X), 0), so
+//     V(X) = 1/4 + V(X)/16 = 4/15 at most, 1/4 at least (b).
+// V_ac: P°_D at X is (a, g), (a, b) at 1/2 each, (a, b) pays 0 and ends at T:
+// V_ac(X) = 1/8 + W/16: chunk [1/8, 5/32]; action W = V_ac(X)/2, V_ac(X) =
+// 1/8 + V_ac(X)/32 = 4/31 at most.
+TEST(AlgorithmReadings, UncoveredCompletionByHand) {
+  const auto instance = test_algorithms::test_instance("uncovered_completion.json");
+  const int X = 0, Y1 = 1, Y2 = 2, U = 3;
+  auto p = test_algorithms::parameters(instance, 1);
+  for (Completion c : {Completion::chunk, Completion::action}) {
+    SCOPED_TRACE(completion_name(c));
+    p.uncovered = c;
+    const bool chunk = c == Completion::chunk;
+    const auto qc = run_algorithm(instance.mdp, instance.data, Algorithm::qc, p);
+    EXPECT_EQ(qc.fixed_point.V[X], Rational(1, 2));
+    EXPECT_EQ(qc.executed.lo[X], Rational(1, 4));
+    EXPECT_EQ(qc.executed.hi[X], chunk ? Rational(5, 16) : Rational(4, 15));
+    EXPECT_EQ(qc.executed.uncovered, chunk ? (std::vector<int>{Y1, Y2, U}) : (std::vector<int>{U}));
+    ASSERT_TRUE(qc.other_uncovered);
+    EXPECT_EQ(qc.other_uncovered_completion, other_completion(c));
+    EXPECT_EQ(qc.other_uncovered->hi[X], chunk ? Rational(4, 15) : Rational(5, 16));
+    // DQC with h_a = 1 executes one action: a single action either way.
+    const auto dqc = run_algorithm(instance.mdp, instance.data, Algorithm::dqc, p);
+    EXPECT_FALSE(dqc.other_uncovered);
+    const auto v_ac = cloned_chunk_policy_value(instance.mdp, instance.data, 2, Limits{}.max_prefix_nodes(), "V_ac", c);
+    EXPECT_EQ(v_ac.lo[X], Rational(1, 8));
+    EXPECT_EQ(v_ac.hi[X], chunk ? Rational(5, 32) : Rational(4, 31));
+    const auto v_plus = chunk_policy_value(instance.mdp, {{X, {{0, 1}}}}, 2, Limits{}.max_prefix_nodes(), c);
+    EXPECT_EQ(v_plus.hi[X], qc.executed.hi[X]);
+  }
+  // The default is the whole chunk.
+  EXPECT_EQ(AlgorithmParameters{}.uncovered, Completion::chunk);
+  EXPECT_EQ(AlgorithmParameters{}.quantile_tie, QuantileTie::lower);
+}
