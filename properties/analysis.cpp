@@ -2,6 +2,9 @@
 // instantiations at the end; the header declares them extern).
 #include "properties/analysis.hpp"
 
+#include <iomanip>
+#include <sstream>
+
 namespace olc {
 
 template <class S>
@@ -15,11 +18,52 @@ std::vector<ResultRow<S>> theorem_panel(const Analysis<S>& a) {
   return rows;
 }
 
+namespace detail {
+
+// The panel again with the other reading of uncovered states (V_ac, V~_ac,
+// V+_ac where it differs); each row it changes gets a note with the other
+// verdict and actual (docs/values.md: both readings, never a silent choice).
+template <class S>
+void note_other_uncovered_reading(Analysis<S>& a) {
+  if (a.other_uncovered.empty()) return;
+  Analysis<S> other = a;
+  for (const auto& [quantity, value] : a.other_uncovered) {
+    if (quantity == "V_ac") other.v_ac = value;
+    if (quantity == "V~_ac") other.v_tilde_ac = value;
+    if (quantity == "V+_ac") other.v_plus_ac = value;
+  }
+  const auto rows = theorem_panel(other);
+  auto shown = [](const S& x) {
+    std::ostringstream out;
+    out << to_text(x);
+    if constexpr (is_exact<S>())
+      if (out.str().find('/') != std::string::npos) out << " (" << std::setprecision(4) << to_double(x) << ")";
+    return out.str();
+  };
+  for (auto& row : a.theorems)
+    for (const auto& o : rows) {
+      if (o.label != row.label || o.checks.empty() || row.checks.empty()) continue;
+      const auto &mine = row.main().actual, &theirs = o.main().actual;
+      if (o.verdict == row.verdict && mine.lo == theirs.lo && mine.hi == theirs.hi) continue;
+      std::string changed;
+      for (const auto& [quantity, value] : a.other_uncovered) changed += (changed.empty() ? "" : ", ") + quantity;
+      row.note += std::string(row.note.empty() ? "" : "; ") + "with --uncovered " +
+                  completion_name(other_completion(a.uncovered)) + " (a " +
+                  (a.uncovered == Completion::chunk ? "single action" : "whole chunk") +
+                  " where the data never starts, which changes " + changed + "): " + verdict_text(o.verdict) +
+                  ", actual " +
+                  (theirs.lo == theirs.hi ? shown(theirs.lo) : "[" + shown(theirs.lo) + ", " + shown(theirs.hi) + "]");
+    }
+}
+
+}  // namespace detail
+
 template <class S>
 Analysis<S> analyse_instance(const Instance<S>& instance, const AnalysisOptions& options) {
   auto a = compute_facts(instance, options);
   evaluate_tie_breaks(a, options);  // before the panel: a tie-break that does not exist removes V+_ac
   a.theorems = theorem_panel(a);
+  detail::note_other_uncovered_reading(a);
   return a;
 }
 

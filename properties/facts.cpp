@@ -2,6 +2,8 @@
 // instantiations at the end; the header declares them extern).
 #include "properties/facts.hpp"
 
+#include <numeric>
+
 namespace olc {
 
 template <class S>
@@ -80,7 +82,20 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   run_control().begin("V*");
   a.optimal = optimal_values(mdp);
   attempt(a, "Vhat_ac", [&] { a.vhat_ac = behaviour_chunk_value(mdp, instance.data, h, &a.vhat_ac_error); });
-  attempt(a, "V_ac", [&] { a.v_ac = cloned_chunk_policy_value(mdp, instance.data, h, max_nodes, "V_ac"); });
+  a.uncovered = options.uncovered;
+  // The other reading of uncovered states, kept where it differs.
+  auto other_reading = [&](const char* quantity, const ExecutedValue<S>& value, auto compute) {
+    if (h == 1 || value.uncovered.empty()) return;  // a chunk of one action is a single action
+    auto other = compute(other_completion(options.uncovered));
+    std::vector<int> states(static_cast<std::size_t>(mdp.num_states()));
+    std::iota(states.begin(), states.end(), 0);
+    if (values_differ(value, other, states)) a.other_uncovered.emplace(quantity, std::move(other));
+  };
+  attempt(a, "V_ac", [&] {
+    auto compute = [&](Completion c) { return cloned_chunk_policy_value(mdp, instance.data, h, max_nodes, "V_ac", c); };
+    a.v_ac = compute(options.uncovered);
+    other_reading("V_ac", a.v_ac, compute);
+  });
   run_control().begin("D* and the data's dynamics");
   a.dynamics = data_dynamics(mdp, instance.data);
   a.data_star = resolve_data_star(instance, a.optimal);
@@ -95,7 +110,13 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   attempt(a, "olc_star", [&] {
     a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.limits.max_chunks});
   });
-  attempt(a, "V~_ac", [&] { a.v_tilde_ac = cloned_chunk_policy_value(mdp, a.data_star.data, h, max_nodes, "V~_ac"); });
+  attempt(a, "V~_ac", [&] {
+    auto compute = [&](Completion c) {
+      return cloned_chunk_policy_value(mdp, a.data_star.data, h, max_nodes, "V~_ac", c);
+    };
+    a.v_tilde_ac = compute(options.uncovered);
+    other_reading("V~_ac", a.v_tilde_ac, compute);
+  });
   a.flagged = flagged_optimal_components(instance.data);
   if (!a.flagged.components.empty())
     a.flagged_optimal = collected_optimally(mdp, a.flagged, instance.segment_length(), a.optimal);
@@ -116,7 +137,11 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
           chunk_support_gap(mdp, instance.data, a.data_star.data, h, fixed_point ? &a.fixed_point.chunks : nullptr);
     });
     if (fixed_point) {
-      attempt(a, "V+_ac", [&] { a.v_plus_ac = chunk_policy_value(mdp, a.fixed_point.best, h, max_nodes); });
+      attempt(a, "V+_ac", [&] {
+        auto compute = [&](Completion c) { return chunk_policy_value(mdp, a.fixed_point.best, h, max_nodes, c); };
+        a.v_plus_ac = compute(options.uncovered);
+        other_reading("V+_ac", a.v_plus_ac, compute);
+      });
       a.v_bullet = closed_loop_value(mdp, first_actions(a.fixed_point.best));
     } else {
       for (const char* q : {"V+_ac", "V-bullet"}) a.not_evaluated.emplace(q, a.not_evaluated.at("Vhat+_ac"));
@@ -152,7 +177,7 @@ void evaluate_tie_breaks(Analysis<S>& a, const AnalysisOptions& options) {
         if (++tie_breaks > options.limits.max_tie_breaks) break;
         auto choices = a.fixed_point.best;
         choices[s] = {chunk};
-        auto value = chunk_policy_value(mdp, choices, h, max_nodes);
+        auto value = chunk_policy_value(mdp, choices, h, max_nodes, options.uncovered);
         a.v_plus_ac_by_tie_error = std::max(a.v_plus_ac_by_tie_error, value.error_bound);
         a.v_plus_ac_by_tie[s].push_back(
             {chunk, {value.lo[static_cast<std::size_t>(s)], value.hi[static_cast<std::size_t>(s)]}});

@@ -63,6 +63,8 @@ ErrorModel<S> error_model(const Instance<S>& instance, std::uint64_t supported_c
 struct AnalysisOptions {
   bool chunks = true;  // everything that enumerates chunks
   Limits limits;
+  // How V_ac, V~_ac and V+_ac go on at uncovered states (docs/values.md).
+  Completion uncovered = Completion::chunk;
 };
 
 template <class S>
@@ -110,6 +112,11 @@ struct Analysis {
   Shortcuts<S> shortcuts;                   // def:ss with gamma^h on V*(s_{t+h}) (reports/errata.md)
   OpenLoopMix<S> open_loop_mix;             // alpha of Open-loop Data Mix
   OlcResult<S> olc_open_loop;               // D°'s OLC
+  // The reading of uncovered states taken by V_ac, V~_ac and V+_ac, and each
+  // of them under the other reading, kept where it differs at some state
+  // (keys "V_ac", "V~_ac", "V+_ac").
+  Completion uncovered = Completion::chunk;
+  std::map<std::string, ExecutedValue<S>> other_uncovered;
   std::vector<ResultRow<S>> theorems;
   // Quantities that do not exist on this instance, with the reason (keys:
   // "olc", "Vhat_ac", "V_ac", "olc_star", "V~_ac", "Vhat+_n", "V+_n",

@@ -271,3 +271,35 @@ TEST(Verdicts, FloatingScalarsNeverContradictTheExactPanel) {
 }
 
 }  // namespace test_verdicts
+
+// The panel under each reading of uncovered states, on
+// tests/solvers/instances/uncovered_completion.json (V_ac derived by hand in
+// tests/solvers/test_algorithms.cpp: [1/8, 5/32] with whole chunks, [1/8,
+// 4/31] with single actions; Vhat_ac(X) = 1/4). thm:bcvbias's actual
+// |V_ac - Vhat_ac| is [1/4 - 5/32, 1/4 - 1/8] = [3/32, 1/8] or [15/124, 1/8];
+// each reading's row notes the other's.
+TEST(Verdicts, TheOtherReadingOfUncoveredStatesIsNoted) {
+  const auto instance =
+      read_instance_file(std::string(OLC_SOURCE_DIR) + "/tests/solvers/instances/uncovered_completion.json");
+  AnalysisOptions options;
+  for (Completion c : {Completion::chunk, Completion::action}) {
+    SCOPED_TRACE(completion_name(c));
+    options.uncovered = c;
+    const auto a = analyse_instance(instance, options);
+    const auto* row = find_row(a, "thm:bcvbias");
+    ASSERT_NE(row, nullptr);
+    const bool chunk = c == Completion::chunk;
+    EXPECT_EQ(row->checks.front().actual.lo, chunk ? Rational(3, 32) : Rational(15, 124));
+    EXPECT_EQ(row->checks.front().actual.hi, Rational(1, 8));
+    EXPECT_NE(row->note.find(chunk ? "with --uncovered action" : "with --uncovered chunk"), std::string::npos)
+        << row->note;
+    EXPECT_NE(row->note.find(chunk ? "15/124" : "3/32"), std::string::npos) << row->note;
+    EXPECT_EQ(a.uncovered, c);
+    ASSERT_TRUE(a.other_uncovered.count("V_ac"));
+    EXPECT_EQ(a.other_uncovered.at("V_ac").hi[0], chunk ? Rational(4, 31) : Rational(5, 32));
+  }
+  // Where both readings agree nothing is kept: the uncovered Z of the bundled
+  // thm:bcvbiastight is absorbing with reward 0, worth 0 whatever is played there.
+  const auto bundled = read_instance_file(std::string(OLC_SOURCE_DIR) + "/examples/thm_bcvbiastight.json");
+  EXPECT_TRUE(analyse_instance(bundled).other_uncovered.empty());
+}

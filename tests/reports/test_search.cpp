@@ -290,6 +290,44 @@ TEST(SearchCounterexamples, FailWhenDStarIsNotClosed) {
   }
 }
 
+// corollary:vb's counterexample per reading of the state s0 that D*'s
+// segments reach but D* never starts from (reports/errata/corollary_vb.md):
+// with whole chunks there every completion breaks the printed bound; with a
+// single action there some completion meets it (the gap's lower end is below
+// the bound), so the violation rests on what the undefined cloned policy does
+// at s0. The row notes the other reading either way. thm:suboptact's and
+// thm:compare's counterexamples do not depend on it (V+_ac reaches no free
+// state there).
+TEST(SearchCounterexamples, CorollaryVbPerReadingOfTheUncoveredState) {
+  const auto instance = read_instance_file(std::string(OLC_SOURCE_DIR) + "/reports/search/corollary_vb.json");
+  const int s1 = 1;
+  AnalysisOptions chunk_options, action_options;
+  action_options.uncovered = Completion::action;
+  const auto chunk = analyse_instance(instance, chunk_options);
+  const auto action = analyse_instance(instance, action_options);
+  const auto& by_chunk = find_row(chunk, "corollary:vb")->checks.front();
+  const auto& by_action = find_row(action, "corollary:vb")->checks.front();
+  EXPECT_EQ(by_chunk.bound, by_action.bound);
+  EXPECT_GT(by_chunk.actual.lo, by_chunk.bound);    // every whole-chunk completion breaks it
+  EXPECT_LT(by_action.actual.lo, by_action.bound);  // some single-action completion meets it
+  EXPECT_GT(by_action.actual.hi, by_action.bound);  // and some breaks it
+  EXPECT_EQ(by_chunk.witness, s1);
+  // V~_ac itself, and the other reading kept beside it.
+  ASSERT_TRUE(chunk.other_uncovered.count("V~_ac"));
+  EXPECT_EQ(chunk.other_uncovered.at("V~_ac").lo, action.v_tilde_ac.lo);
+  EXPECT_EQ(chunk.other_uncovered.at("V~_ac").hi, action.v_tilde_ac.hi);
+  EXPECT_NE(find_row(chunk, "corollary:vb")->note.find("--uncovered action"), std::string::npos);
+  EXPECT_NE(find_row(action, "corollary:vb")->note.find("--uncovered chunk"), std::string::npos);
+  // A single action is outside the open-loop class V*_ac optimises over: the
+  // first inequality V~_ac <= V*_ac fails for some such completion at s1.
+  EXPECT_GT(action.v_tilde_ac.hi[s1], action.v_star_ac.V[s1]);
+  EXPECT_LE(chunk.v_tilde_ac.hi[s1], chunk.v_star_ac.V[s1]);
+  for (const char* file : {"thm_suboptact_open_start.json", "thm_compare_open_start.json"}) {
+    const auto other = read_instance_file(std::string(OLC_SOURCE_DIR) + "/reports/search/" + file);
+    EXPECT_FALSE(analyse_instance(other, action_options).other_uncovered.count("V+_ac")) << file;
+  }
+}
+
 // thm:optvar's min(thL, thG) term, with the coverage the correction adds
 // (reports/errata/thm_optvar.md, item 2): one exact instance for a reader to
 // check by hand, kept as reports/errata/thm_optvar_counterexample.json. h = 2,
