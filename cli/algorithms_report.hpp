@@ -26,6 +26,7 @@ struct Options {
   std::optional<int> n;  // default: the instance's n
   std::string kappa_d = "1", kappa_b = "1";
   std::string best_of = "inf";
+  std::string quantile_tie = "lower";
 };
 
 // An exact kappa in (0, 1], or nullopt.
@@ -56,14 +57,21 @@ inline void register_options(CLI::App& app, Options& options) {
       "KAPPA");
   app.add_option("--kappa-d", options.kappa_d,
                  "with --algorithms: the expectile kappa_d distilling the partial critic (eq:dqc-max); 1: the hard "
-                 "maximum over supported completions")
+                 "maximum over supported completions (the paper's range is [0.5, 1))")
       ->check(kappa)
       ->capture_default_str()
       ->needs(flag);
   app.add_option("--kappa-b", options.kappa_b,
                  "with --algorithms: the quantile kappa_b of the implicit value backup (eq:imp-backup); 1: the hard "
-                 "maximum over supported chunks")
+                 "maximum over supported chunks (the paper's range is [0.5, 1))")
       ->check(kappa)
+      ->capture_default_str()
+      ->needs(flag);
+  app.add_option("--quantile-tie", options.quantile_tie,
+                 "with --algorithms: which end of the kappa_b-quantile's minimisers where F(v) = kappa_b exactly "
+                 "(eq:imp-backup is silent): lower (v) or upper (the next atom); where the other end gives other "
+                 "values the report notes them")
+      ->check(CLI::IsMember({"lower", "upper"}))
       ->capture_default_str()
       ->needs(flag);
   app.add_option("--best-of", options.best_of,
@@ -100,9 +108,44 @@ std::string shown_range(const S& lo, const S& hi) {
   return lo == hi ? shown(lo) : "[" + shown(lo) + ", " + shown(hi) + "]";
 }
 
+// The other readings where the paper is silent that give other values
+// (AlgorithmResult::other_quantile_tie, other_uncovered), as the option that
+// selects them.
+template <class S>
+struct OtherReading {
+  std::string option, what;
+  const std::vector<S>& nominal;
+  const ExecutedValue<S>* executed;
+  const AlgorithmResult<S>& mine;
+  bool differs(int s) const {
+    const auto i = static_cast<std::size_t>(s);
+    return nominal[i] != mine.fixed_point.V[i] || executed->lo[i] != mine.executed.lo[i] ||
+           executed->hi[i] != mine.executed.hi[i];
+  }
+};
+
+template <class S>
+std::vector<OtherReading<S>> other_readings(const AlgorithmResult<S>& r) {
+  std::vector<OtherReading<S>> out;
+  const bool lower = r.fixed_point.model.quantile_tie == QuantileTie::lower;
+  if (r.other_quantile_tie)
+    out.push_back({std::string("--quantile-tie ") + (lower ? "upper" : "lower"),
+                   std::string("F(V) = kappa_b exactly: the ") + (lower ? "upper" : "lower") +
+                       " end of the quantile's minimisers",
+                   r.other_quantile_tie->fixed_point.V, &r.other_quantile_tie->executed, r});
+  if (r.other_uncovered)
+    out.push_back(
+        {std::string("--uncovered ") + (r.other_uncovered_completion == Completion::action ? "action" : "chunk"),
+         r.other_uncovered_completion == Completion::action
+             ? "a single action where execution leaves the data's start states"
+             : "a whole chunk where execution leaves the data's start states",
+         r.fixed_point.V, &*r.other_uncovered, r});
+  return out;
+}
+
 template <class S>
 int report(const Instance<S>& instance, const Options& options, bool json_output, const std::string& scalar,
-           std::uint64_t max_chunks) {
+           std::uint64_t max_chunks, Completion uncovered = Completion::chunk) {
   const auto& mdp = instance.mdp;
   AlgorithmParameters parameters;
   parameters.h = instance.h;
@@ -112,6 +155,8 @@ int report(const Instance<S>& instance, const Options& options, bool json_output
   parameters.kappa_b = *parse_kappa(options.kappa_b);
   parameters.best_of = *parse_best_of(options.best_of);
   parameters.max_chunks = max_chunks;
+  parameters.quantile_tie = *parse_quantile_tie(options.quantile_tie);
+  parameters.uncovered = uncovered;
   if (parameters.h_a > parameters.h)
     throw std::invalid_argument("--h-a " + std::to_string(parameters.h_a) +
                                 " exceeds the instance's h = " + std::to_string(parameters.h));
@@ -147,7 +192,9 @@ int report(const Instance<S>& instance, const Options& options, bool json_output
                          {"n", parameters.n},
                          {"kappa_d", to_text(parameters.kappa_d)},
                          {"kappa_b", to_text(parameters.kappa_b)},
-                         {"best_of", n_text}};
+                         {"best_of", n_text},
+                         {"quantile_tie", quantile_tie_name(parameters.quantile_tie)},
+                         {"uncovered", completion_name(parameters.uncovered)}};
     json list = json::array();
     for (const auto& r : results) {
       json a;
@@ -195,6 +242,23 @@ int report(const Instance<S>& instance, const Options& options, bool json_output
       json uncovered = json::array();
       for (int s : r.executed.uncovered) uncovered.push_back(name(s));
       a["uncovered"] = uncovered;
+      json others = json::array();
+      for (const auto& o : other_readings(r)) {
+        json states_o = json::object();
+        for (int s : support) {
+          const auto i = static_cast<std::size_t>(s);
+          if (!o.differs(s)) continue;
+          json e;
+          e["nominal"] = number(o.nominal[i]);
+          if (o.executed->exact_at(s))
+            e["true"] = number(o.executed->lo[i]);
+          else
+            e["true"] = {{"lo", number(o.executed->lo[i])}, {"hi", number(o.executed->hi[i])}};
+          states_o[name(s)] = e;
+        }
+        others.push_back({{"option", o.option}, {"states", states_o}});
+      }
+      a["other_readings"] = others;
       list.push_back(a);
     }
     out["algorithms"] = list;
@@ -251,6 +315,18 @@ int report(const Instance<S>& instance, const Options& options, bool json_output
       text << "  execution reaches states the data never starts from (true values are intervals over what is "
               "played there, docs/values.md):";
       for (int s : r.executed.uncovered) text << " " << name(s);
+      text << "\n";
+    }
+    for (const auto& o : other_readings(r)) {
+      text << "  with " << o.option << " (" << o.what << "):";
+      bool first = true;
+      for (int s : support) {
+        const auto i = static_cast<std::size_t>(s);
+        if (!o.differs(s)) continue;
+        text << (first ? " " : "; ") << name(s) << " nominal " << shown(o.nominal[i]) << ", true "
+             << shown_range(o.executed->lo[i], o.executed->hi[i]);
+        first = false;
+      }
       text << "\n";
     }
     if constexpr (!is_exact<S>()) {

@@ -149,6 +149,7 @@ ReachedAnalysis<S> check_analysis(const Instance<S>& instance, const CheckSettin
   AnalysisOptions analysis_options;
   analysis_options.chunks = settings.chunks;
   analysis_options.limits.max_chunks = settings.max_chunks;
+  analysis_options.uncovered = settings.uncovered;
   // The exact reading's closure: a probability rounded to 0 drops a
   // transition, never adds one, so that closure is closed in both readings.
   std::optional<std::vector<int>> kept;
@@ -190,6 +191,8 @@ json report_json(const Instance<S>& instance, const ReachedAnalysis<S>& reached,
   out["digits"] = settings.scalar == "mpfr" ? json(settings.digits) : json(nullptr);
   out["chunks"] = chunks;
   out["all_states"] = settings.all_states;
+  // Only with --uncovered action: the default report keeps its keys.
+  if (settings.uncovered != Completion::chunk) out["uncovered_completion"] = completion_name(settings.uncovered);
   out["gamma"] = point(mdp.gamma);
   out["h"] = instance.h;
   out["n"] = instance.n;

@@ -24,8 +24,9 @@ struct CheckSettings {
   int digits = 50;               // decimal digits of precision for mpfr
   bool chunks = true;            // false: --no-chunks
   std::uint64_t max_chunks = Limits{}.max_chunks;
-  bool exact_recheck = true;  // false: --no-exact-recheck
-  bool all_states = false;    // --all-states: analyse the states the data never reaches too
+  bool exact_recheck = true;                 // false: --no-exact-recheck
+  bool all_states = false;                   // --all-states: analyse the states the data never reaches too
+  Completion uncovered = Completion::chunk;  // --uncovered: V_ac, V~_ac, V+_ac at uncovered states
 };
 
 // The analysis of `instance`: of the states the data reaches

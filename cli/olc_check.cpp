@@ -44,6 +44,7 @@ struct Options {
   bool chunks = true;
   bool exact_recheck = true;
   bool all_states = false;
+  std::string uncovered = "chunk";  // --uncovered: how chunk policies go on where the data never starts
   // The readable report: significant digits of a value, p/q always, every tie, some states.
   int exact_digits = 8;
   bool full = false;
@@ -60,7 +61,7 @@ struct Options {
 constexpr int exit_io = 1;
 
 CheckSettings check_settings(const Options& o) {
-  return {o.scalar, o.digits, o.chunks, o.max_chunks, o.exact_recheck, o.all_states};
+  return {o.scalar, o.digits, o.chunks, o.max_chunks, o.exact_recheck, o.all_states, *parse_completion(o.uncovered)};
 }
 TextOptions text_options(const Options& o) {
   return {o.file, o.scalar, o.digits, o.chunks, o.exact_digits, o.full, o.all_ties, o.states};
@@ -69,8 +70,8 @@ TextOptions text_options(const Options& o) {
 template <class S>
 int report(const Instance<S>& instance, const Options& options, const Instance<Rational>* exact) {
   if (options.algorithms.enabled)
-    return algorithms_cli::report(instance, options.algorithms, options.json_output, options.scalar,
-                                  options.max_chunks);
+    return algorithms_cli::report(instance, options.algorithms, options.json_output, options.scalar, options.max_chunks,
+                                  *parse_completion(options.uncovered));
   // Everything is computed before anything is printed: a bad input found
   // late still prints nothing but the error.
   if (!options.states.empty()) shown_states<S>(instance.mdp, text_options(options), nullptr);  // names checked first
@@ -188,6 +189,13 @@ int main(int argc, char** argv) {
       "--no-exact-recheck", [&](std::int64_t) { options.exact_recheck = false; },
       "in the floating modes, leave rows undecided within rounding as they are instead of re-deciding them in exact "
       "arithmetic (done by default on instances of at most 200 states and 20000 supported chunks)");
+  app.add_option("--uncovered", options.uncovered,
+                 "how a chunk policy goes on at a state its data never starts from, where the paper is silent "
+                 "(docs/values.md): chunk (any whole chunk of the executed length, blind) or action (any single "
+                 "action, then the policy again); for V_ac, V~_ac, V+_ac and, with --algorithms, the true values. "
+                 "Where the other reading gives other values the report notes them")
+      ->check(CLI::IsMember({"chunk", "action"}))
+      ->capture_default_str();
   algorithms_cli::register_options(app, options.algorithms);
   // The reader's limits, each with its default (docs/input-format.md, "Limits").
   auto& limits = options.limits;

@@ -131,7 +131,8 @@ struct Options {
   bool quiet = false;
   std::string instance;  // --instance: the algorithms over --vary (reports/algorithm_sweep.hpp)
   std::vector<std::string> vary;
-  double timeout = 0;  // seconds; 0: none
+  std::string quantile_tie, uncovered;  // --instance: the readings where the paper is silent
+  double timeout = 0;                   // seconds; 0: none
   std::uint64_t max_memory_mib = default_process_memory >> 20;
 };
 
@@ -349,7 +350,9 @@ int run(const Options& given) {
     if (!o.label.empty() || !o.grid.empty() || o.all || !o.replot.empty() || !o.random_text.empty())
       throw Usage("--instance sweeps the algorithms over --vary: give no label, --grid, --random, --all or --replot");
     try {
-      auto result = run_algorithm_sweep(o.instance, o.vary, o.output, o.plot, o.max_rows);
+      auto result = run_algorithm_sweep(o.instance, o.vary, o.output, o.plot, o.max_rows,
+                                        parse_quantile_tie(o.quantile_tie).value_or(QuantileTie::lower),
+                                        parse_completion(o.uncovered).value_or(Completion::chunk));
       std::cerr << "algorithms on " << o.instance << ": " << result.rows << " rows (" << result.skipped
                 << " points with h_a > h skipped)\n";
     } catch (const AlgorithmSweepUsage& e) {
@@ -358,6 +361,8 @@ int run(const Options& given) {
     return 0;
   }
   if (!o.vary.empty()) throw Usage("--vary needs --instance FILE");
+  if (!o.quantile_tie.empty() || !o.uncovered.empty())
+    throw Usage("--quantile-tie and --uncovered need --instance FILE");
   if (o.list) {
     list_sweeps();
     return 0;
@@ -464,6 +469,16 @@ int main(int argc, char** argv) {
                  "with --instance: NAME=lo:hi or NAME=v1,v2,... for NAME in h, h_a, n (whole numbers), kappa_d, "
                  "kappa_b (exact, in (0, 1]) and N (1 to 100000 or inf); unset: the instance's h and n, h_a = 1, "
                  "kappas 1, N = inf");
+  app.add_option("--quantile-tie", o.quantile_tie,
+                 "with --instance: which end of the kappa_b-quantile's minimisers where F(v) = kappa_b exactly: "
+                 "lower (default) or upper; the note names the other end's values where they differ "
+                 "(docs/algorithms.md)")
+      ->check(CLI::IsMember({"lower", "upper"}));
+  app.add_option("--uncovered", o.uncovered,
+                 "with --instance: how a chunk policy goes on where execution leaves the data's start states: chunk "
+                 "(default: a whole chunk of the executed length) or action (a single action); the note names the "
+                 "other reading's values where they differ (docs/values.md)")
+      ->check(CLI::IsMember({"chunk", "action"}));
   app.add_flag("--list", o.list, "list the results with a sweep, their parameters and defaults");
   app.add_flag("-q,--quiet", o.quiet, "no progress on standard error (shown only when it is a terminal)");
   app.add_option("--threads", o.threads, "worker threads for the per-start-state stages (0: one per core)")

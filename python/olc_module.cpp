@@ -96,7 +96,8 @@ std::string import_arrays(const std::string& model, const std::string& gamma, in
 
 // olc_check --json on the instance `text`: the olc-report/2 object as text.
 std::string analyse(const std::string& text, const std::string& name, std::string scalar, int digits, bool chunks,
-                    std::uint64_t max_chunks, bool exact_recheck, unsigned threads, bool all_states) {
+                    std::uint64_t max_chunks, bool exact_recheck, unsigned threads, bool all_states,
+                    const std::string& uncovered) {
   if (scalar == "rational") scalar = "exact";
   if (scalar != "exact" && scalar != "mpfr" && scalar != "double")
     throw py::value_error("scalar: \"" + scalar + "\" is not one of exact (or rational), mpfr, double");
@@ -104,7 +105,9 @@ std::string analyse(const std::string& text, const std::string& name, std::strin
   if (digits < 50 || digits > 100000) throw py::value_error("digits: must be in [50, 100000]");
   if (max_chunks < 1 || max_chunks > max_chunks_flag) throw py::value_error("max_chunks: must be in [1, 2^62]");
   if (threads > 1024) throw py::value_error("threads: must be in [0, 1024]");
-  const CheckSettings settings{scalar, digits, chunks, max_chunks, exact_recheck, all_states};
+  const auto completion = parse_completion(uncovered);
+  if (!completion) throw py::value_error("uncovered: \"" + uncovered + "\" is not one of chunk, action");
+  const CheckSettings settings{scalar, digits, chunks, max_chunks, exact_recheck, all_states, *completion};
   py::gil_scoped_release unlocked;
   set_worker_threads(threads);
   return translating_errors(name, false, [&] {
@@ -130,5 +133,5 @@ PYBIND11_MODULE(_olc, m) {
         "mdptoolbox does; the olc-mdp/1 text.");
   m.def("analyse", &analyse, py::arg("text"), py::arg("name"), py::arg("scalar"), py::arg("digits"), py::arg("chunks"),
         py::arg("max_chunks"), py::arg("exact_recheck"), py::arg("threads"), py::arg("all_states"),
-        "olc_check --json on an olc-mdp/1 text: the olc-report/2 object as JSON text.");
+        py::arg("uncovered"), "olc_check --json on an olc-mdp/1 text: the olc-report/2 object as JSON text.");
 }

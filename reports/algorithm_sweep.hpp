@@ -97,9 +97,13 @@ struct AlgorithmSweepResult {
 // instance's h and n, h_a = 1, kappas 1, N = inf). Points with h_a > h are
 // skipped; a quantity that does not exist at a point is left empty and its
 // reason put in the note column.
+// `tie` and `uncovered` are the readings where the paper is silent; where the
+// other reading gives other values, the note says what they are.
 inline AlgorithmSweepResult algorithm_sweep(const Instance<Rational>& instance,
                                             const std::vector<AlgorithmSweepAxis>& given, std::uint64_t max_rows,
-                                            std::uint64_t max_chunks = Limits{}.max_chunks) {
+                                            std::uint64_t max_chunks = Limits{}.max_chunks,
+                                            QuantileTie tie = QuantileTie::lower,
+                                            Completion uncovered = Completion::chunk) {
   std::vector<AlgorithmSweepAxis> axes{{"h", {std::to_string(instance.h)}},
                                        {"h_a", {"1"}},
                                        {"n", {std::to_string(instance.n)}},
@@ -143,6 +147,7 @@ inline AlgorithmSweepResult algorithm_sweep(const Instance<Rational>& instance,
     p.kappa_d = *parse_rational(at(3)), p.kappa_b = *parse_rational(at(4));
     p.best_of = *parse_best_of(at(5));
     p.max_chunks = max_chunks;
+    p.quantile_tie = tie, p.uncovered = uncovered;
     if (p.h_a > p.h) {
       ++out.skipped;
       continue;
@@ -181,6 +186,20 @@ inline AlgorithmSweepResult algorithm_sweep(const Instance<Rational>& instance,
         values[6 + 3 * k] = expected(r.fixed_point.V);
         values[7 + 3 * k] = expected(r.executed.lo);
         values[8 + 3 * k] = expected(r.executed.hi);
+        auto other = [&](const std::string& option, const std::vector<Rational>& nominal,
+                         const ExecutedValue<Rational>& executed) {
+          const Rational lo = expected(executed.lo), hi = expected(executed.hi);
+          note += (note.empty() ? "" : "; ") + std::string(algorithm_name(r.algorithm)) + " with " + option +
+                  ": nominal " + detail::csv_exact(expected(nominal)) + ", true " +
+                  (lo == hi ? detail::csv_exact(lo) : "[" + detail::csv_exact(lo) + ", " + detail::csv_exact(hi) + "]");
+        };
+        if (r.other_quantile_tie)
+          other(std::string("--quantile-tie ") +
+                    quantile_tie_name(tie == QuantileTie::lower ? QuantileTie::upper : QuantileTie::lower),
+                r.other_quantile_tie->fixed_point.V, r.other_quantile_tie->executed);
+        if (r.other_uncovered)
+          other(std::string("--uncovered ") + completion_name(r.other_uncovered_completion), r.fixed_point.V,
+                *r.other_uncovered);
       }
     });
     for (std::size_t i = 0; i < axes.size(); ++i) csv << (i ? "," : "") << at(i);
@@ -247,7 +266,9 @@ inline std::string algorithm_sweep_script(const CsvTable& table, const std::vect
 // olc_sweep --instance: the CSV to `output` (standard output if empty) and,
 // with `plot`, <output without .csv>.svg/.png/.gp. Returns the rows written.
 inline AlgorithmSweepResult run_algorithm_sweep(const std::string& file, const std::vector<std::string>& vary,
-                                                const std::string& output, bool plot, std::uint64_t max_rows) {
+                                                const std::string& output, bool plot, std::uint64_t max_rows,
+                                                QuantileTie tie = QuantileTie::lower,
+                                                Completion uncovered = Completion::chunk) {
   std::vector<AlgorithmSweepAxis> axes;
   for (const auto& v : vary) {
     auto axis = parse_algorithm_axis(v);
@@ -265,7 +286,7 @@ inline AlgorithmSweepResult run_algorithm_sweep(const std::string& file, const s
       throw InputError(file + ": " + e.path, e.what());
     }
   }();
-  auto result = algorithm_sweep(instance, axes, max_rows);
+  auto result = algorithm_sweep(instance, axes, max_rows, Limits{}.max_chunks, tie, uncovered);
   if (output.empty()) {
     std::cout << result.csv;
   } else {

@@ -66,9 +66,9 @@ class Instance:
         return json.loads(self.text)
 
     def analyse(self, scalar="exact", digits=50, chunks=True, max_chunks=None, exact_recheck=True, threads=0,
-                all_states=False):
+                all_states=False, uncovered="chunk"):
         """olc_check --json with the same options: --scalar, --digits, --no-chunks,
-        --max-chunks, --no-exact-recheck, --threads, --all-states."""
+        --max-chunks, --no-exact-recheck, --threads, --all-states, --uncovered."""
         text = _olc.analyse(
             self.text,
             self.name,
@@ -79,6 +79,7 @@ class Instance:
             bool(exact_recheck),
             int(threads),
             bool(all_states),
+            str(uncovered),
         )
         return Report(json.loads(text))
 

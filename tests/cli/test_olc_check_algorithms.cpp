@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -90,3 +91,50 @@ TEST(OlcCheckAlgorithms, ReadableTableAndFloatingModes) {
 }
 
 }  // namespace test_olc_check_algorithms
+
+// The readings where the paper is silent, on the instances derived by hand
+// in tests/solvers/test_algorithms.cpp: each option selects its reading and
+// the JSON names the other's values where they differ.
+TEST(OlcCheckAlgorithms, ReadingsAndTheOtherReading) {
+  const std::string dir = std::string(OLC_SOURCE_DIR) + "/tests/solvers/instances/";
+  for (const std::string reading : {"lower", "upper"}) {
+    auto run =
+        run_olc_check("--algorithms --json --kappa-b 1/2 --quantile-tie " + reading + " " + dir + "quantile_tie.json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(run.out);
+    EXPECT_EQ(report["parameters"]["quantile_tie"], reading);
+    const auto& qc = algorithm(report, "QC");
+    const bool lower = reading == "lower";
+    EXPECT_EQ(qc["states"]["X"]["nominal"], lower ? "0" : "1/2");
+    EXPECT_EQ(qc["states"]["X"]["true"], lower ? "1/4" : "1/2");
+    ASSERT_EQ(qc["other_readings"].size(), 1u);
+    EXPECT_EQ(qc["other_readings"][0]["option"], lower ? "--quantile-tie upper" : "--quantile-tie lower");
+    EXPECT_EQ(qc["other_readings"][0]["states"]["X"]["nominal"], lower ? "1/2" : "0");
+    EXPECT_EQ(qc["other_readings"][0]["states"]["X"]["true"], lower ? "1/2" : "1/4");
+  }
+  for (const std::string reading : {"chunk", "action"}) {
+    auto run = run_olc_check("--algorithms --json --uncovered " + reading + " " + dir + "uncovered_completion.json");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto report = nlohmann::json::parse(run.out);
+    EXPECT_EQ(report["parameters"]["uncovered"], reading);
+    const auto& qc = algorithm(report, "QC");
+    const bool chunk = reading == "chunk";
+    EXPECT_EQ(qc["states"]["X"]["true"]["lo"], "1/4");
+    EXPECT_EQ(qc["states"]["X"]["true"]["hi"], chunk ? "5/16" : "4/15");
+    ASSERT_EQ(qc["other_readings"].size(), 1u);
+    EXPECT_EQ(qc["other_readings"][0]["option"], chunk ? "--uncovered action" : "--uncovered chunk");
+    EXPECT_EQ(qc["other_readings"][0]["states"]["X"]["true"]["hi"], chunk ? "4/15" : "5/16");
+    EXPECT_TRUE(algorithm(report, "DQC")["other_readings"].empty());  // h_a = 1: one action either way
+  }
+  // The bundled examples need neither: nothing to report.
+  auto run = run_olc_check("--algorithms --json " + example("algorithms_dqc_wins.json"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const auto& a : nlohmann::json::parse(run.out)["algorithms"])
+    if (a.contains("other_readings")) EXPECT_TRUE(a["other_readings"].empty()) << a["name"];
+  for (const char* bad : {"--algorithms --quantile-tie middle", "--uncovered half", "--quantile-tie upper"}) {
+    auto bad_run = run_olc_check(std::string(bad) + " " + example("algorithms_dqc_wins.json"));
+    EXPECT_EQ(bad_run.exit_code, 2) << bad;
+    EXPECT_EQ(bad_run.out, "") << bad;
+    EXPECT_EQ(std::count(bad_run.err.begin(), bad_run.err.end(), '\n'), 1) << bad_run.err;
+  }
+}

@@ -75,3 +75,35 @@ TEST(OlcSweepAlgorithms, BadVaryExitsTwo) {
 }
 
 }  // namespace test_olc_sweep_algorithms
+
+// tests/solvers/instances/quantile_tie.json at kappa_b = 1/2 (derived in
+// tests/solvers/test_algorithms.cpp): QC's nominal V(X) = V(Y) = 0 with the
+// lower end, 1/2 and 1 with the upper, expected under P_D(s_t) (1/2 each):
+// 0 and 3/4; true values 1/4, 1 or 1/2, 1: expected 5/8 or 3/4. At kappa_b =
+// 3/5 there is no tie and no note.
+TEST(OlcSweepAlgorithms, TheOtherQuantileEndIsInTheNote) {
+  const std::string tie = std::string(OLC_SOURCE_DIR) + "/tests/solvers/instances/quantile_tie.json";
+  for (const std::string reading : {"lower", "upper"}) {
+    auto run = run_olc_sweep("--instance " + tie + " --vary kappa_b=1/2,3/5 --quantile-tie " + reading);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    auto table = olc::reports::parse_csv(run.out);
+    ASSERT_EQ(table.rows.size(), 2u);
+    auto cell = [&](std::size_t row, const std::string& column) {
+      return table.rows[row][static_cast<std::size_t>(table.column(column))];
+    };
+    const bool lower = reading == "lower";
+    EXPECT_EQ(cell(0, "QC_nominal"), lower ? "0" : "3/4");
+    EXPECT_EQ(cell(0, "QC_true_lo"), lower ? "5/8" : "3/4");
+    const std::string other = lower ? "QC with --quantile-tie upper: nominal 3/4, true 3/4"
+                                    : "QC with --quantile-tie lower: nominal 0, true 5/8";
+    EXPECT_NE(cell(0, "note").find(other), std::string::npos) << cell(0, "note");
+    EXPECT_EQ(cell(1, "note").find("--quantile-tie"), std::string::npos) << cell(1, "note");
+  }
+  for (const char* bad : {"--quantile-tie middle", "--uncovered half", "--quantile-tie upper --random 3"}) {
+    auto run = run_olc_sweep(std::string("--instance ") + tie + " " + bad);
+    EXPECT_EQ(run.exit_code, 2) << bad;
+  }
+  auto no_instance = run_olc_sweep("--uncovered action");
+  EXPECT_EQ(no_instance.exit_code, 2);
+  EXPECT_NE(no_instance.err.find("--uncovered need --instance"), std::string::npos) << no_instance.err;
+}

@@ -3,13 +3,14 @@ the report (every per-state value, every panel row's bound, actual and
 verdict) equals the one `olc_check --json` prints, exactly in exact mode."""
 
 import json
+import os
 from fractions import Fraction
 
 import numpy as np
 import pytest
 
 import olc
-from conftest import EXAMPLES, compare, same_report, tool_report, without_version
+from conftest import EXAMPLES, SOURCE_DIR, compare, same_report, tool_report, without_version
 
 # The bundled examples (examples/*.json); the suite must see them all.
 MIN_EXAMPLES = 12
@@ -138,3 +139,20 @@ def test_all_states_as_olc_check(olc_check, tmp_path):
     assert every.json["all_states"] is True
     assert every.per_state("V_star")[-1] == Fraction(5)
     assert same_report(every.json, tool_report(olc_check, str(padded), "--all-states"))
+
+
+def test_uncovered_reading_as_olc_check(olc_check):
+    """uncovered="action" is olc_check --uncovered action: on
+    tests/solvers/instances/uncovered_completion.json V_ac(X) is [1/8, 5/32]
+    with whole chunks and [1/8, 4/31] with single actions (derived in
+    tests/solvers/test_algorithms.cpp), and a bad reading is a ValueError."""
+    path = os.path.join(SOURCE_DIR, "tests", "solvers", "instances", "uncovered_completion.json")
+    chunk = olc.analyse(path)
+    action = olc.analyse(path, uncovered="action")
+    assert "uncovered_completion" not in chunk.json
+    assert action.json["uncovered_completion"] == "action"
+    assert chunk.per_state("V_ac")[0] == {"lo": Fraction(1, 8), "hi": Fraction(5, 32)}
+    assert action.per_state("V_ac")[0] == {"lo": Fraction(1, 8), "hi": Fraction(4, 31)}
+    assert same_report(action.json, tool_report(olc_check, path, "--uncovered", "action"))
+    with pytest.raises(ValueError):
+        olc.analyse(path, uncovered="half")
