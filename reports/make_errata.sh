@@ -26,7 +26,7 @@ This file is assembled from `reports/errata/<label>.md` by
 |---|---|
 | thm:bcvbias | holds as stated; R_{t:t+h} sums one reward too many (upper index t+h-1) |
 | thm:bcvbiastight | holds; the delta-branch must start at X0, and "flip the rewards" must flip Z's too |
-| corollary:vb | holds when supp(P_D*(s_t)) is closed under D*'s segments; **false** otherwise (found by olc_search); a sign slip in the proof's last display |
+| corollary:vb | holds when supp(P_D*(s_t)) is closed under D*'s segments; otherwise (found by olc_search) **false** when the state D* never starts from is completed with whole chunks, ill-posed when with single actions (no violation certain); a sign slip in the proof's last display |
 | corollary:vbtight | holds; pi*(0 \| B_i) must be 1, not 1/2, for pi* to be optimal |
 | thm:lottery | true, but the paper's MDP does not attain it (there V* > V*_ac); a corrected 7-state MDP does, exactly |
 | thm:suboptact | holds (no violation found) when supp(P_D*(s_t)) is closed under D*'s segments, **false** otherwise (found by olc_search); D* must be optimal, as the proof uses |
