@@ -86,7 +86,12 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   // The other reading of uncovered states, kept where it differs.
   auto other_reading = [&](const char* quantity, const ExecutedValue<S>& value, auto compute) {
     if (h == 1 || value.uncovered.empty()) return;  // a chunk of one action is a single action
-    auto other = compute(other_completion(options.uncovered));
+    ExecutedValue<S> other;
+    try {
+      other = compute(other_completion(options.uncovered));
+    } catch (const UndefinedQuantity&) {
+      return;  // no whole chunk is executable blind there: the other reading does not exist
+    }
     std::vector<int> states(static_cast<std::size_t>(mdp.num_states()));
     std::iota(states.begin(), states.end(), 0);
     if (values_differ(value, other, states)) a.other_uncovered.emplace(quantity, std::move(other));

@@ -334,10 +334,14 @@ AlgorithmResult<S> run_one_reading(const Mdp<S>& mdp, const DataDistribution<S>&
                                                             algorithm_name(algorithm), parameters.uncovered);
   // The other completion of uncovered states (a single action is both when executed = 1).
   if (r.shape.executed > 1 && !r.executed.uncovered.empty()) {
-    auto other = chunk_executed_value(mdp, r.shape.executed, covered, max_nodes, algorithm_name(algorithm),
-                                      other_completion(parameters.uncovered));
     r.other_uncovered_completion = other_completion(parameters.uncovered);
-    if (values_differ(r.executed, other, start_states(r))) r.other_uncovered = std::move(other);
+    try {
+      auto other = chunk_executed_value(mdp, r.shape.executed, covered, max_nodes, algorithm_name(algorithm),
+                                        r.other_uncovered_completion);
+      if (values_differ(r.executed, other, start_states(r))) r.other_uncovered = std::move(other);
+    } catch (const UndefinedQuantity&) {
+      // no whole chunk is executable blind there: the other reading does not exist
+    }
   }
   return r;
 }
@@ -354,7 +358,12 @@ AlgorithmResult<S> run_algorithm(const Mdp<S>& mdp, const DataDistribution<S>& d
     auto other_parameters = parameters;
     other_parameters.quantile_tie =
         parameters.quantile_tie == QuantileTie::lower ? QuantileTie::upper : QuantileTie::lower;
-    auto other = detail::run_one_reading(mdp, data, algorithm, other_parameters, max_nodes);
+    AlgorithmResult<S> other;
+    try {
+      other = detail::run_one_reading(mdp, data, algorithm, other_parameters, max_nodes);
+    } catch (const UndefinedQuantity&) {
+      return r;  // the other end's policy cannot be executed: that reading does not exist
+    }
     const auto starts = detail::start_states(r);
     bool differ = values_differ(r.executed, other.executed, starts);
     const S tolerance = S(2) * (r.fixed_point.error_bound + other.fixed_point.error_bound);

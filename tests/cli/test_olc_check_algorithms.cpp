@@ -90,8 +90,6 @@ TEST(OlcCheckAlgorithms, ReadableTableAndFloatingModes) {
   EXPECT_NEAR(x["true"].get<double>(), 0.9, 1e-12);
 }
 
-}  // namespace test_olc_check_algorithms
-
 // The readings where the paper is silent, on the instances derived by hand
 // in tests/solvers/test_algorithms.cpp: each option selects its reading and
 // the JSON names the other's values where they differ.
@@ -138,3 +136,5 @@ TEST(OlcCheckAlgorithms, ReadingsAndTheOtherReading) {
     EXPECT_EQ(std::count(bad_run.err.begin(), bad_run.err.end(), '\n'), 1) << bad_run.err;
   }
 }
+
+}  // namespace test_olc_check_algorithms

@@ -74,8 +74,6 @@ TEST(OlcSweepAlgorithms, BadVaryExitsTwo) {
   EXPECT_EQ(run_olc_sweep("--vary h=1:2").exit_code, 2);  // --vary without --instance
 }
 
-}  // namespace test_olc_sweep_algorithms
-
 // tests/solvers/instances/quantile_tie.json at kappa_b = 1/2 (derived in
 // tests/solvers/test_algorithms.cpp): QC's nominal V(X) = V(Y) = 0 with the
 // lower end, 1/2 and 1 with the upper, expected under P_D(s_t) (1/2 each):
@@ -107,3 +105,5 @@ TEST(OlcSweepAlgorithms, TheOtherQuantileEndIsInTheNote) {
   EXPECT_EQ(no_instance.exit_code, 2);
   EXPECT_NE(no_instance.err.find("--uncovered need --instance"), std::string::npos) << no_instance.err;
 }
+
+}  // namespace test_olc_sweep_algorithms

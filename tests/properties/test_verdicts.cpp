@@ -298,8 +298,10 @@ TEST(Verdicts, TheOtherReadingOfUncoveredStatesIsNoted) {
     ASSERT_TRUE(a.other_uncovered.count("V_ac"));
     EXPECT_EQ(a.other_uncovered.at("V_ac").hi[0], chunk ? Rational(4, 31) : Rational(5, 32));
   }
-  // Where both readings agree nothing is kept: the uncovered Z of the bundled
-  // thm:bcvbiastight is absorbing with reward 0, worth 0 whatever is played there.
+  // The bundled thm:bcvbiastight: the readings differ at the uncovered states
+  // themselves (X1, ...), not at X0, where its rows are checked: no note.
   const auto bundled = read_instance_file(std::string(OLC_SOURCE_DIR) + "/examples/thm_bcvbiastight.json");
-  EXPECT_TRUE(analyse_instance(bundled).other_uncovered.empty());
+  const auto b = analyse_instance(bundled);
+  EXPECT_TRUE(b.other_uncovered.count("V_ac"));
+  for (const auto& row : b.theorems) EXPECT_EQ(row.note.find("--uncovered"), std::string::npos) << row.label;
 }
