@@ -304,7 +304,7 @@ SemiMdpSolution<S> policy_iteration(const SemiMdp<S>& model, bool maximize, cons
             solution.choice[static_cast<std::size_t>(s)] = first_attaining[static_cast<std::size_t>(s)];
       break;
     }
-    if (iteration > 100000) throw std::runtime_error("policy iteration did not converge");
+    if (iteration > 100000) throw NotConvergedError("policy iteration did not converge");
   }
   return solution;
 }
@@ -416,7 +416,7 @@ SemiMdpSolution<double> value_iteration(const SemiMdp<double>& model, bool maxim
         return solution;
       }
     }
-    if (iteration > 100000000) throw std::runtime_error("value iteration did not converge");
+    if (iteration > 100000000) throw NotConvergedError("value iteration did not converge");
   }
 }
 
@@ -561,8 +561,16 @@ template <class S>
 SemiMdpSolution<S> solve_semi_mdp(const SemiMdp<S>& model, bool maximize) {
   SemiMdpSolution<S> solution;
   if constexpr (ScalarTraits<S>::iterative_solves) {
-    solution = detail::value_iteration(model, maximize);
-    solution.method = "value iteration in double, certified error bound";
+    try {
+      solution = detail::value_iteration(model, maximize);
+      solution.method = "value iteration in double, certified error bound";
+    } catch (const NotConvergedError&) {
+      // Near gamma = 1 without span bounds value iteration can stop short of
+      // its target; policy iteration solves each policy directly (and the
+      // certified bound below holds whatever the method).
+      solution = detail::policy_iteration(model, maximize);
+      solution.method = "policy iteration in double (value iteration did not converge), SCC-wise sparse elimination";
+    }
   } else if constexpr (is_exact<S>()) {
     // Storm's exact mode: the float policy is a guess, exact policy iteration
     // from it ends at the exact optimum whatever the guess was.
@@ -572,7 +580,7 @@ SemiMdpSolution<S> solve_semi_mdp(const SemiMdp<S>& model, bool maximize) {
       // without span bounds), exact policy iteration needs no guess.
       try {
         guess = detail::value_iteration(*copy, maximize);
-      } catch (const std::runtime_error&) {
+      } catch (const NotConvergedError&) {
       }
     }
     if (guess) {

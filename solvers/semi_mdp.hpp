@@ -34,6 +34,13 @@ struct SemiMdp {
   int size() const { return static_cast<int>(options.size()); }
 };
 
+// A solver that stopped before its target (value iteration near gamma = 1
+// without span bounds, policy iteration cycling on rounding): a refusal, not
+// a wrong value; solve_semi_mdp falls back to the other method.
+struct NotConvergedError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 template <class S>
 struct SemiMdpSolution {
   std::vector<S> value;

@@ -9,6 +9,7 @@
 #include "mdp/random_instances.hpp"
 #include "solvers/algorithms.hpp"
 #include "solvers/optimal.hpp"
+#include "solvers/semi_mdp.hpp"
 
 using namespace olc;
 
@@ -103,6 +104,38 @@ TEST(CertifiedError, ContainsTheSolversWholeErrorNearGammaOne) {
   EXPECT_GE(compared, 300);
   std::cout << "[certified error] " << compared << " values; largest observed / certified error: double "
             << to_double(worst_double) << ", mpfr " << to_double(worst_mpfr) << "\n";
+}
+
+// Two discounts (no span bounds) at 1 - 10^-7: value iteration in double
+// stops short of its target after 10^8 sweeps; solve_semi_mdp then solves by
+// policy iteration in double, and the certified bound contains the exact
+// value of the very same model.
+TEST(CertifiedError, PolicyIterationWhereValueIterationStopsShort) {
+  const double d = 1 - 1e-7;
+  SemiMdp<double> model;
+  model.options = {{{1.0, d, {{1, 1.0}}}, {0.5, d, {{0, 1.0}}}}, {{0.0, d * d, {{0, 1.0}}}}};
+  EXPECT_THROW(detail::value_iteration(model, true), NotConvergedError);
+  const auto solution = solve_semi_mdp(model, true);
+  EXPECT_NE(solution.method.find("policy iteration"), std::string::npos) << solution.method;
+  SemiMdp<Rational> exact;
+  for (const auto& options : model.options) {
+    exact.options.emplace_back();
+    for (const auto& o : options) {
+      Option<Rational> e{exact_rational(o.reward), exact_rational(o.discount), {}};
+      for (const auto& [t, p] : o.next) e.next.push_back({t, exact_rational(p)});
+      exact.options.back().push_back(e);
+    }
+  }
+  const auto reference = solve_semi_mdp(exact, true);
+  // Staying at 0 collects 1/2 a step, V(0) = (1/2) / (1 - d), more than the
+  // cycle through 1 (1 every three discounts: 1 / (1 - d^3)); V(1) = d^2 V(0).
+  const Rational dq = exact_rational(d);
+  EXPECT_EQ(reference.value[0], Rational(1, 2) / (1 - dq));
+  EXPECT_EQ(reference.value[1], exact_rational(d * d) * reference.value[0]);
+  for (std::size_t s = 0; s < 2; ++s)
+    EXPECT_LE(abs_value(exact_rational(solution.value[s]) - reference.value[s]), exact_rational(solution.error_bound))
+        << "state " << s;
+  EXPECT_LT(solution.error_bound, 1e-6 * solution.value[0]);
 }
 
 }  // namespace test_certified_error
