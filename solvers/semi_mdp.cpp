@@ -456,7 +456,6 @@ struct WiderResidual<Mpfr> {
     return w;
   }
   static type unit() { return ScalarTraits<Mpfr>::unit_roundoff(); }
-  static Mpfr up(const type& x) { return x; }  // rounded up by the caller at the values' precision
 };
 
 template <class W>

@@ -222,10 +222,9 @@ std::map<std::string, Enclosures> run(int seeds, std::map<std::string, int>& in_
   return by_scalar;
 }
 
+// The per-state values solved on the model's own options (value_source).
 bool is_model_value(const std::string& kind) {
-  for (const char* v : {"V*", "V-bullet", "V+_n"})
-    if (kind == v) return value_source(kind) == ValueSource::model;
-  return false;
+  return (kind == "V*" || kind == "V-bullet" || kind == "V+_n") && value_source(kind) == ValueSource::model;
 }
 
 }  // namespace
