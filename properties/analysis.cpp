@@ -44,7 +44,12 @@ void note_other_uncovered_reading(Analysis<S>& a) {
     for (const auto& o : rows) {
       if (o.label != row.label || o.checks.empty() || row.checks.empty()) continue;
       const auto &mine = row.main().actual, &theirs = o.main().actual;
-      if (o.verdict == row.verdict && mine.lo == theirs.lo && mine.hi == theirs.hi) continue;
+      // Floating modes: a change within the two actuals' certified errors is
+      // rounding, not another reading.
+      const S within = row.main().actual_error + o.main().actual_error;
+      if (o.verdict == row.verdict && abs_value(mine.lo - theirs.lo) <= within &&
+          abs_value(mine.hi - theirs.hi) <= within)
+        continue;
       std::string changed;
       for (const auto& [quantity, value] : a.other_uncovered) changed += (changed.empty() ? "" : ", ") + quantity;
       row.note += std::string(row.note.empty() ? "" : "; ") + "with --uncovered " +
