@@ -24,11 +24,11 @@ struct ChunkLeaf {
   S probability;             // P_D(a_{t:t+h} | s_t)
   // joint[k](x) = P_D(s_{t+k} = x, a_{t:t+h} | s_t) for k = 0..h: conditioned
   // on the whole chunk (def:olc, eq:strongoc) once divided by `probability`.
-  std::vector<StateDistribution<S>> joint;
+  std::vector<SparseDistribution<S>> joint;
   // rollout[k] = T(s_{t+k} | s_t, a_{t:t+k}): the chunk executed blind, up to
   // the first step whose action is unavailable where it is played (h + 1
   // entries when the chunk executes blind; see require_blind).
-  std::vector<StateDistribution<S>> rollout;
+  std::vector<SparseDistribution<S>> rollout;
 };
 
 // A limit on supported chunks (or chunk-search prefixes) was reached. The
@@ -61,9 +61,9 @@ template <class S>
 struct ComponentFrontier {
   int component;
   S lambda;
-  StateDistribution<S> forward;  // Markov: alpha_k(x) = P(s_k = x, a_{0:k}); empty otherwise
-  std::vector<int> members;      // open-loop chunks / segments consistent with the prefix
-  int parent = -1;               // its index in the frontier one level up (alpha_{k-1} is there)
+  SparseDistribution<S> forward;  // Markov: alpha_k(x) = P(s_k = x, a_{0:k}); empty otherwise
+  std::vector<int> members;       // open-loop chunks / segments consistent with the prefix
+  int parent = -1;                // its index in the frontier one level up (alpha_{k-1} is there)
 };
 
 // One node of the prefix tree on the walk's explicit stack: the frontier at
@@ -111,12 +111,14 @@ struct ChunkWalker {
       const auto& c = data.components[static_cast<std::size_t>(f.component)];
       ComponentFrontier<S> g{f.component, f.lambda, {}, {}, static_cast<int>(index)};
       if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
+        auto& next = scratch_accumulator<S>(kForwardSlot, static_cast<std::size_t>(mdp.num_states()));
         for (const auto& [x, p] : f.forward)
           for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
             if (a == action && q != S(0)) {
               const S pq = p * q;
-              for (const auto& t : mdp.next(x, a)) add_to(g.forward, t.next, pq * t.probability);
+              for (const auto& t : mdp.next(x, a)) next.add(t.next, pq * t.probability);
             }
+        g.forward = next.take();
         if (g.forward.empty()) continue;
       } else {  // open-loop chunks or segments: keep those that play `action` at step k
         for (int i : f.members)
@@ -150,6 +152,14 @@ struct ChunkWalker {
     return frontier;
   }
 
+  // into += d (sorted), moving d when into is empty: one component, no merge.
+  static void add_joint(SparseDistribution<S>& into, SparseDistribution<S>&& d) {
+    if (into.empty())
+      into = std::move(d);
+    else
+      add_sorted(into, d, S(1));
+  }
+
   // The leaf's joint P(s_k = x, chunk) summed over components; levels[k] is
   // the prefix tree's node at depth k on the path to the leaf (k = 0..h).
   void complete_leaf(const std::vector<ChunkLevel<S>>& levels, ChunkLeaf<S>& leaf) const {
@@ -158,34 +168,43 @@ struct ChunkWalker {
     for (const auto& f : levels[static_cast<std::size_t>(h)].frontier) {
       const auto& c = data.components[static_cast<std::size_t>(f.component)];
       if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
-        // Backward: beta_k(x) = P(a_{k:h} = chunk_{k:h} | s_k = x), on supp(alpha_k).
-        std::map<int, S> beta;
+        // Backward: beta_k(x) = P(a_{k:h} = chunk_{k:h} | s_k = x), on supp(alpha_k),
+        // held in a dense array over states; every list below follows the
+        // sorted forward distributions, so it is sorted too.
+        auto& beta = scratch_accumulator<S>(kBackwardSlot, static_cast<std::size_t>(mdp.num_states()));
+        SparseDistribution<S> joint;
+        joint.reserve(f.forward.size());
         for (const auto& [x, p] : f.forward) {
-          beta[x] = S(1);
-          add_to(leaf.joint[static_cast<std::size_t>(h)], x, f.lambda * p);
+          beta.set(x, S(1));
+          joint.emplace_back(x, f.lambda * p);
           leaf.probability += f.lambda * p;
         }
+        add_joint(leaf.joint[static_cast<std::size_t>(h)], std::move(joint));
+        SparseDistribution<S> previous;
         const ComponentFrontier<S>* at = &f;  // this component's node at depth k + 1
         for (int k = h - 1; k >= 0; --k) {
           at = &levels[static_cast<std::size_t>(k)].frontier[static_cast<std::size_t>(at->parent)];
           int a = leaf.actions[static_cast<std::size_t>(k)];
-          std::map<int, S> previous;
+          previous.clear();
+          joint.clear();
           for (const auto& [x, p] : at->forward) {
             S q(0);
             for (const auto& [b_action, prob] : policy_at(mdp, c, *b, k, x, start))
               if (b_action == a) q = prob;
             if (q == S(0)) continue;
             S sum(0);
-            for (const auto& t : mdp.next(x, a)) {
-              auto it = beta.find(t.next);
-              if (it != beta.end()) sum += t.probability * it->second;
-            }
+            for (const auto& t : mdp.next(x, a))
+              if (beta.contains(t.next)) sum += t.probability * beta.at(t.next);
             if (sum == S(0)) continue;
-            S& beta_x = previous[x] = q * sum;
-            add_to(leaf.joint[static_cast<std::size_t>(k)], x, f.lambda * p * beta_x);
+            previous.emplace_back(x, q * sum);
+            joint.emplace_back(x, f.lambda * p * previous.back().second);
           }
-          beta = std::move(previous);
+          add_joint(leaf.joint[static_cast<std::size_t>(k)], std::move(joint));
+          joint = SparseDistribution<S>();
+          beta.clear();
+          for (const auto& [x, value] : previous) beta.set(x, value);
         }
+        beta.clear();
       } else {
         S p(0);
         if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
@@ -197,18 +216,20 @@ struct ChunkWalker {
           for (int i : f.members)
             p += o->chunks_at[static_cast<std::size_t>(start)][static_cast<std::size_t>(i)].probability;
           for (int k = 0; k <= h; ++k)
-            for (const auto& [x, q] : leaf.rollout[static_cast<std::size_t>(k)])
-              add_to(leaf.joint[static_cast<std::size_t>(k)], x, f.lambda * p * q);
+            add_sorted(leaf.joint[static_cast<std::size_t>(k)], leaf.rollout[static_cast<std::size_t>(k)],
+                       f.lambda * p);
         } else {
           const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
           S total = segment_weight_from(e, start);
-          for (int i : f.members) {
-            const auto& seg = e.segments[static_cast<std::size_t>(i)];
-            S w = f.lambda * seg.weight / total;
-            p += seg.weight / total;
-            for (int k = 0; k <= h; ++k)
-              add_to(leaf.joint[static_cast<std::size_t>(k)], seg.states[static_cast<std::size_t>(k)], w);
+          auto& sum = scratch_accumulator<S>(kForwardSlot, static_cast<std::size_t>(mdp.num_states()));
+          for (int k = 0; k <= h; ++k) {
+            for (int i : f.members) {
+              const auto& seg = e.segments[static_cast<std::size_t>(i)];
+              sum.add(seg.states[static_cast<std::size_t>(k)], f.lambda * seg.weight / total);
+            }
+            add_sorted(leaf.joint[static_cast<std::size_t>(k)], sum.take(), S(1));
           }
+          for (int i : f.members) p += e.segments[static_cast<std::size_t>(i)].weight / total;
         }
         leaf.probability += f.lambda * p;
       }

@@ -98,6 +98,20 @@ StateDistribution<S> step_blind(const Mdp<S>& mdp, const StateDistribution<S>& d
 }
 
 template <class S>
+SparseDistribution<S> step_blind(const Mdp<S>& mdp, const SparseDistribution<S>& d, int action, const Component<S>& c,
+                                 int start, int k, bool the_data_itself) {
+  auto& next = scratch_accumulator<S>(kForwardSlot, static_cast<std::size_t>(mdp.num_states()));
+  for (const auto& [x, p] : d) {
+    if (!mdp.available(x, action)) {
+      next.clear();
+      throw_blind_unavailable(mdp, c, start, k, x, action, the_data_itself);
+    }
+    for (const auto& t : mdp.next(x, action)) next.add(t.next, p * t.probability);
+  }
+  return next.take();
+}
+
+template <class S>
 const std::vector<int>& segments_from(const EmpiricalBehaviour<S>& b, int start) {
   static const std::vector<int> none;
   auto it = b.by_start.find(start);
@@ -148,19 +162,25 @@ SegmentMarginals<S> component_marginals(const Mdp<S>& mdp, const Component<S>& c
       [&](const auto& b) {
         using B = std::decay_t<decltype(b)>;
         if constexpr (std::is_same_v<B, MarkovBehaviour<S>>) {
+          // A dense accumulator over states; the pairs come in state order
+          // (the map's), so both maps are written in key order.
+          auto& next = scratch_accumulator<S>(kMarginalSlot, static_cast<std::size_t>(mdp.num_states()));
           m.state[0][start] = S(1);
           for (int k = 0; k < length; ++k) {
             auto& sa = m.state_action[static_cast<std::size_t>(k)];
-            auto& next = m.state[static_cast<std::size_t>(k) + 1];
             for (const auto& [x, p] : m.state[static_cast<std::size_t>(k)]) {
               for (const auto& [a, q] : detail::policy_at(mdp, c, b, k, x, start)) {
                 if (k == 0 && first_action && a != *first_action) continue;
                 S pq = p * q;
                 if (pq == S(0)) continue;
-                add_to(sa, std::pair{x, a}, pq);
-                for (const auto& t : mdp.next(x, a)) add_to(next, t.next, pq * t.probability);
+                const std::size_t before = sa.size();
+                auto it = sa.emplace_hint(sa.end(), std::pair{x, a}, pq);
+                if (sa.size() == before) it->second += pq;
+                for (const auto& t : mdp.next(x, a)) next.add(t.next, pq * t.probability);
               }
             }
+            auto& next_map = m.state[static_cast<std::size_t>(k) + 1];
+            for (auto& [y, p] : next.take()) next_map.emplace_hint(next_map.end(), y, std::move(p));
           }
         } else if constexpr (std::is_same_v<B, OpenLoopBehaviour<S>>) {
           for (const auto& chunk : b.chunks_at[static_cast<std::size_t>(start)]) {
@@ -227,45 +247,79 @@ SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Compo
     }
     return m;
   }
+  // Markov behaviour: a depth-first walk over the action prefixes a_{0:k}
+  // the data plays from `start`. P°(s_k) is the sum over depth-k prefixes of
+  // P(a_{0:k}) T(s_k | start, a_{0:k}), and P°(s_k, a_k) that of
+  // P(a_{0:k+1}) T(s_k | start, a_{0:k}): each prefix costs the states its
+  // data and blind distributions reach (never their product).
   const auto& b = std::get<MarkovBehaviour<S>>(c.behaviour);
   SegmentMarginals<S> m;
   m.state_action.resize(static_cast<std::size_t>(h));
   m.state.resize(static_cast<std::size_t>(h) + 1);
-  // Hash maps keyed by (x << 32 | y): the pair sets are the hot loop at scale.
-  auto key = [](int x, int y) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
-  };
-  std::unordered_map<std::uint64_t, S> pair{{key(start, start), S(1)}};
   m.state[0][start] = S(1);
-  for (int k = 0; k < h; ++k) {
-    std::unordered_map<std::uint64_t, S> next;
-    next.reserve(pair.size() * 8);
-    std::unordered_map<std::uint64_t, S> state_action;
-    for (const auto& [xy, p] : pair) {
-      const int x = static_cast<int>(xy >> 32), y = static_cast<int>(xy & 0xffffffffu);
+  if (h == 0) return m;
+  const auto num_states = static_cast<std::size_t>(mdp.num_states());
+  const int num_actions = mdp.num_actions();
+  auto& step = scratch_accumulator<S>(kMarginalSlot, num_states);
+  // Sums over all prefixes of a depth, by state and by (state, action).
+  std::vector<SumByKey<S>> state_sum(static_cast<std::size_t>(h) + 1), pair_sum(static_cast<std::size_t>(h));
+  const auto pair_key = [&](int y, int a) {
+    return static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(num_actions) + static_cast<std::uint64_t>(a);
+  };
+  struct Level {
+    SparseDistribution<S> forward;  // alpha(x) = P(s_k = x, a_{0:k})
+    SparseDistribution<S> blind;    // T(s_k | start, a_{0:k})
+    // Per action a played next: the pre-step mass alpha(x) pi_k(a | x), by x.
+    std::vector<SparseDistribution<S>> by_action;
+    int next = 0;
+  };
+  auto open = [&](Level& level, int k) {
+    level.by_action.assign(static_cast<std::size_t>(num_actions), {});
+    for (const auto& [x, p] : level.forward)
       for (const auto& [a, q] : detail::policy_at(mdp, c, b, k, x, start)) {
         S pq = p * q;
-        if (pq == S(0)) continue;
-        if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);
-        state_action[key(y, a)] += pq;
-        if (k + 1 == h) {  // the last step needs only the law of y: no pairs
-          for (const auto& ty : mdp.next(y, a))
-            add_to(m.state[static_cast<std::size_t>(h)], ty.next, pq * ty.probability);
-          continue;
-        }
-        for (const auto& tx : mdp.next(x, a)) {
-          S px = pq * tx.probability;
-          for (const auto& ty : mdp.next(y, a)) next[key(tx.next, ty.next)] += px * ty.probability;
-        }
+        if (pq != S(0)) level.by_action[static_cast<std::size_t>(a)].emplace_back(x, std::move(pq));
       }
+  };
+  std::vector<Level> levels(1);
+  levels[0].forward = {{start, S(1)}};
+  levels[0].blind = {{start, S(1)}};
+  open(levels[0], 0);
+  while (!levels.empty()) {
+    const int k = static_cast<int>(levels.size()) - 1;
+    Level& top = levels.back();
+    while (top.next < num_actions && top.by_action[static_cast<std::size_t>(top.next)].empty()) ++top.next;
+    if (top.next == num_actions) {
+      levels.pop_back();
+      continue;
     }
-    for (const auto& [ya, p] : state_action)
-      m.state_action[static_cast<std::size_t>(k)].emplace(
-          std::pair{static_cast<int>(ya >> 32), static_cast<int>(ya & 0xffffffffu)}, p);
-    pair = std::move(next);
-    if (k + 1 < h)
-      for (const auto& [xy, p] : pair)
-        add_to(m.state[static_cast<std::size_t>(k) + 1], static_cast<int>(xy & 0xffffffffu), p);
+    const int a = top.next++;
+    const auto& pre = top.by_action[static_cast<std::size_t>(a)];
+    S mass(0);  // P(a_{0:k+1})
+    for (const auto& [x, p] : pre) mass += p;
+    for (const auto& [y, q] : top.blind) {
+      if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);
+      pair_sum[static_cast<std::size_t>(k)].add(pair_key(y, a), mass * q);
+    }
+    Level child;
+    child.blind = detail::step_blind(mdp, top.blind, a, c, start, k);
+    for (const auto& [y, q] : child.blind)
+      state_sum[static_cast<std::size_t>(k) + 1].add(static_cast<std::uint64_t>(y), mass * q);
+    if (k + 1 == h) continue;
+    for (const auto& [x, p] : pre)
+      for (const auto& t : mdp.next(x, a)) step.add(t.next, p * t.probability);
+    child.forward = step.take();
+    open(child, k + 1);
+    levels.push_back(std::move(child));  // `top` is invalid from here
+  }
+  const auto A = static_cast<std::uint64_t>(num_actions);
+  for (int k = 0; k < h; ++k) {
+    auto& sa = m.state_action[static_cast<std::size_t>(k)];
+    for (auto& [key, p] : pair_sum[static_cast<std::size_t>(k)].sums())
+      sa.emplace_hint(sa.end(), std::pair{static_cast<int>(key / A), static_cast<int>(key % A)}, std::move(p));
+    auto& state = m.state[static_cast<std::size_t>(k) + 1];
+    for (auto& [y, p] : state_sum[static_cast<std::size_t>(k) + 1].sums())
+      state.emplace_hint(state.end(), static_cast<int>(y), std::move(p));
   }
   return m;
 }
@@ -282,22 +336,32 @@ void accumulate(SegmentMarginals<S>& into, const SegmentMarginals<S>& m, const S
     for (const auto& [key, p] : m.state[k]) add_to(into.state[k], key, p * weight);
 }
 
+namespace {
+// The mixture of the components' marginals given s_t; one component of
+// weight 1 is its own marginals (no copy).
+template <class S, class Marginals>
+SegmentMarginals<S> mixed(const DataDistribution<S>& data, int start, Marginals of_component) {
+  const auto mixture = mixture_given_start(data, start);
+  if (mixture.size() == 1 && mixture[0].second == S(1)) return of_component(mixture[0].first);
+  SegmentMarginals<S> out;
+  for (const auto& [i, lambda] : mixture) accumulate(out, of_component(i), lambda);
+  return out;
+}
+}  // namespace
+
 template <class S>
 SegmentMarginals<S> data_marginals(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int length,
                                    std::optional<int> first_action) {
-  SegmentMarginals<S> out;
-  for (const auto& [i, lambda] : mixture_given_start(data, start))
-    accumulate(out, component_marginals(mdp, data.components[static_cast<std::size_t>(i)], start, length, first_action),
-               lambda);
-  return out;
+  return mixed(data, start, [&](int i) {
+    return component_marginals(mdp, data.components[static_cast<std::size_t>(i)], start, length, first_action);
+  });
 }
 
 template <class S>
 SegmentMarginals<S> open_loop_marginals(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h) {
-  SegmentMarginals<S> out;
-  for (const auto& [i, lambda] : mixture_given_start(data, start))
-    accumulate(out, component_open_loop_marginals(mdp, data.components[static_cast<std::size_t>(i)], start, h), lambda);
-  return out;
+  return mixed(data, start, [&](int i) {
+    return component_open_loop_marginals(mdp, data.components[static_cast<std::size_t>(i)], start, h);
+  });
 }
 
 OLC_FOR_EACH_SCALAR(OLC_DISTRIBUTIONS_INSTANTIATIONS, )

@@ -8,11 +8,13 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "mdp/data.hpp"
+#include "mdp/sparse_distribution.hpp"
 
 namespace olc {
 
@@ -38,9 +40,11 @@ void add_to(std::map<K, S>& d, const K& key, const S& p) {
   if (!inserted) it->second += p;
 }
 
-// D_TV(p || q) = 1/2 sum |p - q|.
-template <class S, class K>
-S total_variation(const std::map<K, S>& p, const std::map<K, S>& q) {
+// D_TV(p || q) = 1/2 sum |p - q|, for two containers sorted by key
+// (std::map or SparseDistribution).
+template <class P, class Q>
+auto total_variation(const P& p, const Q& q) {
+  using S = std::decay_t<decltype(p.begin()->second)>;
   S sum(0);
   auto i = p.begin();
   auto j = q.begin();
@@ -65,6 +69,13 @@ S total_mass(const std::map<int, S>& d);
 
 template <class S>
 StateDistribution<S> scaled(const StateDistribution<S>& d, const S& factor);
+template <class S>
+SparseDistribution<S> scaled(const SparseDistribution<S>& d, const S& factor) {
+  SparseDistribution<S> out;
+  out.reserve(d.size());
+  for (const auto& [k, p] : d) out.emplace_back(k, p * factor);
+  return out;
+}
 
 // P_D(s_t) = sum_i w_i mu_i(s_t) / sum_i w_i.
 template <class S>
@@ -98,6 +109,9 @@ template <class S>
 template <class S>
 StateDistribution<S> step_blind(const Mdp<S>& mdp, const StateDistribution<S>& d, int action, const Component<S>& c,
                                 int start, int k, bool the_data_itself = false);
+template <class S>
+SparseDistribution<S> step_blind(const Mdp<S>& mdp, const SparseDistribution<S>& d, int action, const Component<S>& c,
+                                 int start, int k, bool the_data_itself = false);
 
 template <class S>
 const std::vector<int>& segments_from(const EmpiricalBehaviour<S>& b, int start);
@@ -121,6 +135,8 @@ void require_members_cover(const Mdp<S>& mdp, const Component<S>& c, int start, 
                                                   int state, int action, bool the_data_itself);                        \
   PREFIX template StateDistribution<S> step_blind<S>(const Mdp<S>& mdp, const StateDistribution<S>& d, int action,     \
                                                      const Component<S>& c, int start, int k, bool the_data_itself);   \
+  PREFIX template SparseDistribution<S> step_blind<S>(const Mdp<S>& mdp, const SparseDistribution<S>& d, int action,   \
+                                                      const Component<S>& c, int start, int k, bool the_data_itself);  \
   PREFIX template const std::vector<int>& segments_from<S>(const EmpiricalBehaviour<S>& b, int start);                 \
   PREFIX template S segment_weight_from<S>(const EmpiricalBehaviour<S>& b, int start);                                 \
   PREFIX template void require_members_cover<S>(const Mdp<S>& mdp, const Component<S>& c, int start, int length);

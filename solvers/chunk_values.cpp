@@ -15,22 +15,41 @@ S expected_return(const Mdp<S>& mdp, const SegmentMarginals<S>& m, int length) {
   return total;
 }
 
-template <class S>
-std::vector<std::pair<int, S>> as_list(const StateDistribution<S>& d, const S& scale) {
+template <class S, class D>
+std::vector<std::pair<int, S>> list_of(const D& d, const S& scale) {
   std::vector<std::pair<int, S>> out;
+  out.reserve(d.size());
   for (const auto& [x, p] : d) out.push_back({x, p * scale});
   return out;
 }
-
 template <class S>
-void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
-                    const StateDistribution<S>& reached, int length, const char* what) {
+std::vector<std::pair<int, S>> as_list(const StateDistribution<S>& d, const S& scale) {
+  return list_of(d, scale);
+}
+template <class S>
+std::vector<std::pair<int, S>> as_list(const SparseDistribution<S>& d, const S& scale) {
+  return list_of(d, scale);
+}
+
+template <class S, class D>
+void require_reached_inside(const Mdp<S>& mdp, const std::map<int, S>& starts, int from, const D& reached, int length,
+                            const char* what) {
   for (const auto& [x, p] : reached)
     if (p != S(0) && !starts.count(x) && !mdp.is_terminal(x))
       throw UndefinedQuantity(std::string(what) + ": the data reaches s_{t+" + std::to_string(length) + "} = '" +
                               mdp.state_names[static_cast<std::size_t>(x)] + "' from '" +
                               mdp.state_names[static_cast<std::size_t>(from)] +
                               "', which is never a start state of the data");
+}
+template <class S>
+void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
+                    const StateDistribution<S>& reached, int length, const char* what) {
+  require_reached_inside(mdp, starts, from, reached, length, what);
+}
+template <class S>
+void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
+                    const SparseDistribution<S>& reached, int length, const char* what) {
+  require_reached_inside(mdp, starts, from, reached, length, what);
 }
 
 template <class S>

@@ -24,21 +24,30 @@ S expected_return(const Mdp<S>& mdp, const SegmentMarginals<S>& m, int length);
 
 template <class S>
 std::vector<std::pair<int, S>> as_list(const StateDistribution<S>& d, const S& scale = S(1));
+template <class S>
+std::vector<std::pair<int, S>> as_list(const SparseDistribution<S>& d, const S& scale = S(1));
 
 template <class S>
 void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
                     const StateDistribution<S>& reached, int length, const char* what);
+template <class S>
+void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
+                    const SparseDistribution<S>& reached, int length, const char* what);
 
 template <class S>
 std::map<int, S> restrict_to(const std::vector<S>& value, const std::map<int, S>& keys);
 
 // Compiled once per scalar in solvers/chunk_values.cpp.
-#define OLC_CHUNK_VALUES_DETAIL_INSTANTIATIONS(PREFIX, S)                                                    \
-  PREFIX template S expected_return<S>(const Mdp<S>& mdp, const SegmentMarginals<S>& m, int length);         \
-  PREFIX template std::vector<std::pair<int, S>> as_list<S>(const StateDistribution<S>& d, const S& scale);  \
-  PREFIX template void require_inside<S>(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/,             \
-                                         const std::map<int, S>& starts, int from,                           \
-                                         const StateDistribution<S>& reached, int length, const char* what); \
+#define OLC_CHUNK_VALUES_DETAIL_INSTANTIATIONS(PREFIX, S)                                                     \
+  PREFIX template S expected_return<S>(const Mdp<S>& mdp, const SegmentMarginals<S>& m, int length);          \
+  PREFIX template std::vector<std::pair<int, S>> as_list<S>(const StateDistribution<S>& d, const S& scale);   \
+  PREFIX template std::vector<std::pair<int, S>> as_list<S>(const SparseDistribution<S>& d, const S& scale);  \
+  PREFIX template void require_inside<S>(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/,              \
+                                         const std::map<int, S>& starts, int from,                            \
+                                         const StateDistribution<S>& reached, int length, const char* what);  \
+  PREFIX template void require_inside<S>(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/,              \
+                                         const std::map<int, S>& starts, int from,                            \
+                                         const SparseDistribution<S>& reached, int length, const char* what); \
   PREFIX template std::map<int, S> restrict_to<S>(const std::vector<S>& value, const std::map<int, S>& keys);
 OLC_FOR_EACH_SCALAR(OLC_CHUNK_VALUES_DETAIL_INSTANTIATIONS, extern)
 

@@ -325,7 +325,10 @@ TEST(SuboptactTight, ChunkMarginalsAtEveryStep) {
       for (const auto& [x, q] : leaf.joint[static_cast<std::size_t>(k)]) out[x] = q / leaf.probability;
       return out;
     };
-    auto rollout = [&](const std::vector<int>& c, int k) { return leaves.at(c).rollout[static_cast<std::size_t>(k)]; };
+    auto rollout = [&](const std::vector<int>& c, int k) {
+      const auto& d = leaves.at(c).rollout[static_cast<std::size_t>(k)];
+      return StateDistribution<R>(d.begin(), d.end());
+    };
     const R one(1);
     for (int k = 1; k <= h; ++k) {
       SCOPED_TRACE("h=" + std::to_string(h) + " h'=" + std::to_string(k));

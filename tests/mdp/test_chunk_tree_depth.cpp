@@ -79,8 +79,8 @@ TEST(ChunkTreeDepth, OneStateAtAHundredThousandSteps) {
     ASSERT_EQ(leaf.joint.size(), static_cast<std::size_t>(h) + 1);
     ASSERT_EQ(leaf.rollout.size(), static_cast<std::size_t>(h) + 1);
     for (int k : {0, 1, h / 2, h - 1, h}) {
-      EXPECT_EQ(leaf.joint[static_cast<std::size_t>(k)], (StateDistribution<Rational>{{0, Rational(1)}})) << k;
-      EXPECT_EQ(leaf.rollout[static_cast<std::size_t>(k)], (StateDistribution<Rational>{{0, Rational(1)}})) << k;
+      EXPECT_EQ(leaf.joint[static_cast<std::size_t>(k)], (SparseDistribution<Rational>{{0, Rational(1)}})) << k;
+      EXPECT_EQ(leaf.rollout[static_cast<std::size_t>(k)], (SparseDistribution<Rational>{{0, Rational(1)}})) << k;
     }
   });
   EXPECT_EQ(leaves, 1);
@@ -119,7 +119,7 @@ TEST(ChunkTreeDepth, EnumerationOrderAndProbabilities) {
     ++leaves;
     EXPECT_EQ(leaf.probability, Rational(1, 1 << h));
     for (int k = 0; k <= h; ++k)
-      EXPECT_EQ(leaf.joint[static_cast<std::size_t>(k)].at(0), Rational(1, 1 << h)) << "k = " << k;
+      EXPECT_EQ(probability_of(leaf.joint[static_cast<std::size_t>(k)], 0), Rational(1, 1 << h)) << "k = " << k;
   });
   EXPECT_EQ(leaves, std::uint64_t{1} << h);
 }

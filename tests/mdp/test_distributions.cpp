@@ -84,9 +84,9 @@ TEST(ChunkTree, ForkChunksConditionOnTheWholeChunk) {
     EXPECT_EQ(leaf.probability, Rational(1, 4));
     // The second action reveals s_{t+1}: u <-> B, v <-> C.
     int revealed = leaf.actions[1] == u ? B : C;
-    EXPECT_EQ(leaf.joint[1].at(revealed), Rational(1, 4));
+    EXPECT_EQ(probability_of(leaf.joint[1], revealed), Rational(1, 4));
     EXPECT_EQ(leaf.joint[1].size(), 1u);
-    EXPECT_EQ(leaf.rollout[1].at(B), Rational(1, 2));
+    EXPECT_EQ(probability_of(leaf.rollout[1], B), Rational(1, 2));
   });
   EXPECT_EQ(leaves, 4);
   EXPECT_EQ(count_supported_chunks(instance.mdp, instance.data, A, 2), 4u);

@@ -23,6 +23,9 @@ using namespace olc;
 namespace test_lemmas {
 namespace {
 
+// A chunk leaf's distribution as the map the expectations are written in.
+StateDistribution<Rational> as_map(const SparseDistribution<Rational>& d) { return {d.begin(), d.end()}; }
+
 constexpr int A = 0, B = 1, C = 2, u = 0, v = 1;
 
 template <class K>
@@ -127,7 +130,7 @@ TEST(LemmaMvpCp, FlaggedMixByHand) {
   std::map<std::vector<int>, Rational> probability;
   for_each_supported_chunk(mdp, instance.data, A, 2, [&](const ChunkLeaf<Rational>& leaf) {
     probability[leaf.actions] = leaf.probability;
-    next_state[leaf.actions] = scaled(leaf.joint[1], 1 / leaf.probability);
+    next_state[leaf.actions] = as_map(scaled(leaf.joint[1], 1 / leaf.probability));
   });
   EXPECT_EQ(
       probability,
@@ -176,11 +179,11 @@ TEST(LemmaMvpCp, RandomFlaggedMixes) {
         const Rational tilde = (1 - at.beta) * open_p / leaf.probability;
         for (int k = 0; k <= h; ++k) {
           StateDistribution<Rational> mixed =
-              scaled(star_leaf.joint[static_cast<std::size_t>(k)], (1 - tilde) / star_leaf.probability);
+              as_map(scaled(star_leaf.joint[static_cast<std::size_t>(k)], (1 - tilde) / star_leaf.probability));
           if (open_p != 0)
             for (const auto& [x, q] : in_open.at(chunk).joint[static_cast<std::size_t>(k)])
               add_to(mixed, x, tilde * q / open_p);
-          ASSERT_EQ(scaled(leaf.joint[static_cast<std::size_t>(k)], 1 / leaf.probability), mixed)
+          ASSERT_EQ(as_map(scaled(leaf.joint[static_cast<std::size_t>(k)], 1 / leaf.probability)), mixed)
               << "seed " << seed << " step " << k;
         }
         if (tilde <= at.alpha) found = true;
