@@ -45,7 +45,7 @@ include(cmake/version.cmake)
 add_custom_target(olc_layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P
                                           ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake
                   COMMENT "Checking that no include runs up the layers")
-add_library(olc_mdp ${OLC_GENERATED_INCLUDE_DIR}/olc/version.cpp mdp/limits.cpp mdp/parallel.cpp mdp/scalar.cpp mdp/json_io.cpp mdp/distributions.cpp mdp/validate.cpp mdp/chunk_limit.cpp
+add_library(olc_mdp ${OLC_GENERATED_INCLUDE_DIR}/olc/version.cpp mdp/limits.cpp mdp/parallel.cpp mdp/scalar.cpp mdp/json_io.cpp mdp/distributions.cpp mdp/validate.cpp mdp/chunk_limit.cpp mdp/data_index.cpp
                     mdp/reachable.cpp)
 target_include_directories(olc_mdp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                           $<BUILD_INTERFACE:${OLC_GENERATED_INCLUDE_DIR}>

@@ -193,7 +193,10 @@ std::string report_text(const Instance<S>& instance, const ReachedAnalysis<S>& r
   text << "  chunk length h = " << instance.h << ", n-step length n = " << instance.n << "\n";
   text << "  data: " << instance.data.components.size() << " component(s); supp(P_D(s_t)) = {" << names(a.support)
        << "}\n";
-  if (options.chunks) text << "  supported (s_t, chunk) pairs: " << a.supported_chunks << "\n";
+  if (options.chunks) {
+    text << "  supported (s_t, chunk) pairs: " << a.supported_chunks << "\n";
+    text << "  chunk index: " << a.index_nodes << " prefix nodes, " << a.index_entries << " distribution entries\n";
+  }
   if (a.scale.rescaled)
     text << "  rewards lie outside [0, 1]: each bound is applied to r' = (r - " << show(a.scale.offset) << ") / "
          << show(a.scale.range) << " and scaled back by " << show(a.scale.range) << "\n";

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "mdp/chunk_tree.hpp"
 #include "mdp/limits.hpp"
@@ -19,6 +20,10 @@ std::string chunk_limit_advice(const ChunkLimitError& e, const std::string& opti
 // Total supported (s_t, chunk) pairs; throws ChunkLimitError past the limit.
 template <class S>
 std::uint64_t check_chunk_limit(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, std::uint64_t max_chunks);
+
+// The same from counts already made: counts[i] = |supp(P_D(a_{t:t+h} | s_t = support[i]))|.
+std::uint64_t require_chunk_limit(const std::vector<std::string>& state_names, const std::vector<int>& support,
+                                  const std::vector<std::uint64_t>& counts, std::uint64_t max_chunks);
 
 // Compiled once per scalar in mdp/chunk_limit.cpp.
 #define OLC_CHUNK_LIMIT_INSTANTIATIONS(PREFIX, S)                                                               \

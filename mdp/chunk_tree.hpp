@@ -31,6 +31,12 @@ struct ChunkLeaf {
   std::vector<SparseDistribution<S>> rollout;
 };
 
+// What a walk visited: prefix nodes below the root, and the entries of their
+// data distributions (or explicit members) and blind distributions.
+struct WalkSize {
+  std::uint64_t nodes = 0, entries = 0;
+};
+
 // A limit on supported chunks (or chunk-search prefixes) was reached. The
 // message says what was counted; how to raise the limit depends on the tool
 // (chunk_limit_advice in mdp/chunk_limit.hpp), so it is not part of it.
@@ -239,7 +245,7 @@ struct ChunkWalker {
   // Depth first over the prefix tree, children in action order, visiting
   // each leaf; leaf.actions and leaf.rollout follow the stack.
   template <class Visit>
-  void walk(ChunkLeaf<S>& leaf, Visit& visit) const {
+  void walk(ChunkLeaf<S>& leaf, Visit& visit, WalkSize* size) const {
     std::vector<ChunkLevel<S>> levels;
     levels.push_back({root(), {}, 0});
     if (h > 0) levels.back().actions = next_actions(levels.back().frontier, 0);
@@ -269,6 +275,11 @@ struct ChunkWalker {
         for (const auto& [x, p] : leaf.rollout.back())
           if (!mdp.available(x, a)) blind = false;
       if (blind) leaf.rollout.push_back(step_blind(mdp, leaf.rollout.back(), a, blind_chunk, start, k));
+      if (size) {
+        ++size->nodes;
+        for (const auto& f : child.frontier) size->entries += f.forward.size() + f.members.size();
+        if (blind) size->entries += leaf.rollout.back().size();
+      }
       if (k + 1 < h) child.actions = next_actions(child.frontier, k + 1);
       levels.push_back(std::move(child));  // `top` is invalid from here
     }
@@ -288,14 +299,16 @@ void require_blind(const Mdp<S>& mdp, const DataDistribution<S>& data, const Chu
                      leaf.start, k);
 }
 
-// Calls visit(const ChunkLeaf&) for every chunk in supp(P_D(a_{t:t+h} | s_t)).
+// Calls visit(const ChunkLeaf&) for every chunk in supp(P_D(a_{t:t+h} | s_t));
+// adds what it walked to *size when given.
 template <class S, class Visit>
-void for_each_supported_chunk(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h, Visit&& visit) {
+void for_each_supported_chunk(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h, Visit&& visit,
+                              WalkSize* size = nullptr) {
   detail::ChunkWalker<S> walker{mdp, data, start, h};
   ChunkLeaf<S> leaf;
   leaf.start = start;
   leaf.rollout.push_back({{start, S(1)}});
-  walker.walk(leaf, visit);
+  walker.walk(leaf, visit, size);
 }
 
 // |supp(P_D(a_{t:t+h} | s_t))|, counted on supports alone with the prefix

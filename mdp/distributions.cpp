@@ -2,6 +2,8 @@
 // instantiations at the end; the header declares them extern).
 #include "mdp/distributions.hpp"
 
+#include "mdp/chunk_tree.hpp"
+
 namespace olc {
 
 template <class S>
@@ -215,44 +217,16 @@ SegmentMarginals<S> component_marginals(const Mdp<S>& mdp, const Component<S>& c
   return m;
 }
 
+namespace detail {
+
+// Markov behaviour by a depth-first walk over the action prefixes a_{0:k}
+// the data plays from `start`. P°(s_k) is the sum over depth-k prefixes of
+// P(a_{0:k}) T(s_k | start, a_{0:k}), and P°(s_k, a_k) that of
+// P(a_{0:k+1}) T(s_k | start, a_{0:k}): each prefix costs the states its data
+// and blind distributions reach, so this is the way where prefixes are few.
 template <class S>
-SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Component<S>& c, int start, int h) {
-  if (!std::holds_alternative<MarkovBehaviour<S>>(c.behaviour)) {
-    detail::require_members_cover(mdp, c, start, h);
-    // Actions of a chunk or a segment do not depend on the open-loop states:
-    // roll each one out blind.
-    SegmentMarginals<S> m;
-    m.state_action.resize(static_cast<std::size_t>(h));
-    m.state.resize(static_cast<std::size_t>(h) + 1);
-    auto roll_out = [&](const std::vector<int>& actions, const S& p) {
-      StateDistribution<S> d{{start, p}};
-      add_to(m.state[0], start, p);
-      for (int k = 0; k < h; ++k) {
-        int a = actions[static_cast<std::size_t>(k)];
-        for (const auto& [y, q] : d) add_to(m.state_action[static_cast<std::size_t>(k)], std::pair{y, a}, q);
-        d = detail::step_blind(mdp, d, a, c, start, k);
-        for (const auto& [y, q] : d) add_to(m.state[static_cast<std::size_t>(k) + 1], y, q);
-      }
-    };
-    if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
-      for (const auto& chunk : o->chunks_at[static_cast<std::size_t>(start)])
-        if (chunk.probability != S(0)) roll_out(chunk.actions, chunk.probability);
-    } else {
-      const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
-      S total = detail::segment_weight_from(e, start);
-      for (int i : detail::segments_from(e, start)) {
-        const auto& seg = e.segments[static_cast<std::size_t>(i)];
-        if (seg.weight != S(0)) roll_out(seg.actions, seg.weight / total);
-      }
-    }
-    return m;
-  }
-  // Markov behaviour: a depth-first walk over the action prefixes a_{0:k}
-  // the data plays from `start`. P°(s_k) is the sum over depth-k prefixes of
-  // P(a_{0:k}) T(s_k | start, a_{0:k}), and P°(s_k, a_k) that of
-  // P(a_{0:k+1}) T(s_k | start, a_{0:k}): each prefix costs the states its
-  // data and blind distributions reach (never their product).
-  const auto& b = std::get<MarkovBehaviour<S>>(c.behaviour);
+SegmentMarginals<S> open_loop_by_prefixes(const Mdp<S>& mdp, const Component<S>& c, const MarkovBehaviour<S>& b,
+                                          int start, int h) {
   SegmentMarginals<S> m;
   m.state_action.resize(static_cast<std::size_t>(h));
   m.state.resize(static_cast<std::size_t>(h) + 1);
@@ -324,6 +298,143 @@ SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Compo
   return m;
 }
 
+// Markov behaviour by a forward recursion on the pair (data state x,
+// open-loop state y): the data path generates the actions, y follows them.
+// Its cost is the pairs reached, whatever the number of prefixes: the way
+// where prefixes are many. Pairs are dense arrays when the state space is
+// small enough, hash maps keyed by (x << 32 | y) otherwise.
+template <class S>
+SegmentMarginals<S> open_loop_by_pairs(const Mdp<S>& mdp, const Component<S>& c, const MarkovBehaviour<S>& b, int start,
+                                       int h) {
+  SegmentMarginals<S> m;
+  m.state_action.resize(static_cast<std::size_t>(h));
+  m.state.resize(static_cast<std::size_t>(h) + 1);
+  m.state[0][start] = S(1);
+  const auto num_states = static_cast<std::uint64_t>(mdp.num_states());
+  const auto num_actions = static_cast<std::uint64_t>(mdp.num_actions());
+  auto key = [](int x, int y) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
+  };
+  auto& state_sum = scratch_accumulator<S>(kMarginalSlot, num_states);
+  const bool dense = num_states * num_states <= (std::uint64_t(1) << 22) && num_states * num_actions <= (1u << 22);
+  // Step k's sums into the maps: P°(s_k, a_k) from (y * A + a, p), P°(s_{k+1}) from state_sum.
+  auto to_maps = [&](int k, std::vector<std::pair<std::uint64_t, S>> pairs_ya) {
+    auto& sa = m.state_action[static_cast<std::size_t>(k)];
+    for (auto& [ya, p] : pairs_ya)
+      sa.emplace_hint(sa.end(), std::pair{static_cast<int>(ya / num_actions), static_cast<int>(ya % num_actions)},
+                      std::move(p));
+    auto& state = m.state[static_cast<std::size_t>(k) + 1];
+    for (auto& [y, p] : state_sum.take()) state.emplace_hint(state.end(), y, std::move(p));
+  };
+  if (dense) {
+    // Pairs x * N + y and (state, action) pairs y * A + a in dense arrays.
+    auto& next = scratch_accumulator<S>(kPairSlot, num_states * num_states);
+    auto& sa = scratch_accumulator<S>(kStateActionSlot, num_states * num_actions);
+    const int N = static_cast<int>(num_states), A = static_cast<int>(num_actions);
+    SparseDistribution<S> current{{start * N + start, S(1)}};
+    for (int k = 0; k < h; ++k) {
+      for (const auto& [xy, p] : current) {
+        const int x = xy / N, y = xy % N;
+        for (const auto& [a, q] : detail::policy_at(mdp, c, b, k, x, start)) {
+          S pq = p * q;
+          if (pq == S(0)) continue;
+          if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);
+          sa.add(y * A + a, pq);
+          if (k + 1 == h) {  // the last step needs only the law of y: no pairs
+            for (const auto& ty : mdp.next(y, a)) state_sum.add(ty.next, pq * ty.probability);
+            continue;
+          }
+          for (const auto& tx : mdp.next(x, a)) {
+            S px = pq * tx.probability;
+            for (const auto& ty : mdp.next(y, a)) next.add(tx.next * N + ty.next, px * ty.probability);
+          }
+        }
+      }
+      auto sums = sa.take();
+      std::vector<std::pair<std::uint64_t, S>> ya;
+      ya.reserve(sums.size());
+      for (auto& [key_ya, p] : sums) ya.emplace_back(static_cast<std::uint64_t>(key_ya), std::move(p));
+      current = next.take();
+      if (k + 1 < h)
+        for (const auto& [xy, p] : current) state_sum.add(xy % N, p);
+      to_maps(k, std::move(ya));
+    }
+    return m;
+  }
+  std::unordered_map<std::uint64_t, S> pair{{key(start, start), S(1)}};
+  for (int k = 0; k < h; ++k) {
+    std::unordered_map<std::uint64_t, S> next;
+    next.reserve(pair.size() * 8);
+    SumByKey<S> state_action;
+    for (const auto& [xy, p] : pair) {
+      const int x = static_cast<int>(xy >> 32), y = static_cast<int>(xy & 0xffffffffu);
+      for (const auto& [a, q] : detail::policy_at(mdp, c, b, k, x, start)) {
+        S pq = p * q;
+        if (pq == S(0)) continue;
+        if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);
+        state_action.add(static_cast<std::uint64_t>(y) * num_actions + static_cast<std::uint64_t>(a), pq);
+        if (k + 1 == h) {
+          for (const auto& ty : mdp.next(y, a)) state_sum.add(ty.next, pq * ty.probability);
+          continue;
+        }
+        for (const auto& tx : mdp.next(x, a)) {
+          S px = pq * tx.probability;
+          for (const auto& ty : mdp.next(y, a)) next[key(tx.next, ty.next)] += px * ty.probability;
+        }
+      }
+    }
+    pair = std::move(next);
+    if (k + 1 < h)
+      for (const auto& [xy, p] : pair) state_sum.add(static_cast<int>(xy & 0xffffffffu), p);
+    to_maps(k, state_action.sums());
+  }
+  return m;
+}
+
+}  // namespace detail
+
+template <class S>
+SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Component<S>& c, int start, int h,
+                                                  std::uint64_t supported_chunks) {
+  if (!std::holds_alternative<MarkovBehaviour<S>>(c.behaviour)) {
+    detail::require_members_cover(mdp, c, start, h);
+    // Actions of a chunk or a segment do not depend on the open-loop states:
+    // roll each one out blind.
+    SegmentMarginals<S> m;
+    m.state_action.resize(static_cast<std::size_t>(h));
+    m.state.resize(static_cast<std::size_t>(h) + 1);
+    auto roll_out = [&](const std::vector<int>& actions, const S& p) {
+      StateDistribution<S> d{{start, p}};
+      add_to(m.state[0], start, p);
+      for (int k = 0; k < h; ++k) {
+        int a = actions[static_cast<std::size_t>(k)];
+        for (const auto& [y, q] : d) add_to(m.state_action[static_cast<std::size_t>(k)], std::pair{y, a}, q);
+        d = detail::step_blind(mdp, d, a, c, start, k);
+        for (const auto& [y, q] : d) add_to(m.state[static_cast<std::size_t>(k) + 1], y, q);
+      }
+    };
+    if (const auto* o = std::get_if<OpenLoopBehaviour<S>>(&c.behaviour)) {
+      for (const auto& chunk : o->chunks_at[static_cast<std::size_t>(start)])
+        if (chunk.probability != S(0)) roll_out(chunk.actions, chunk.probability);
+    } else {
+      const auto& e = std::get<EmpiricalBehaviour<S>>(c.behaviour);
+      S total = detail::segment_weight_from(e, start);
+      for (int i : detail::segments_from(e, start)) {
+        const auto& seg = e.segments[static_cast<std::size_t>(i)];
+        if (seg.weight != S(0)) roll_out(seg.actions, seg.weight / total);
+      }
+    }
+    return m;
+  }
+  const auto& b = std::get<MarkovBehaviour<S>>(c.behaviour);
+  // Both ways give the same P°: the prefix walk where the data's prefixes are
+  // no more than the states (its cost follows the prefixes), the pair
+  // recursion otherwise (its cost is bounded by the pairs of states).
+  if (supported_chunks <= static_cast<std::uint64_t>(mdp.num_states()))
+    return detail::open_loop_by_prefixes(mdp, c, b, start, h);
+  return detail::open_loop_by_pairs(mdp, c, b, start, h);
+}
+
 template <class S>
 void accumulate(SegmentMarginals<S>& into, const SegmentMarginals<S>& m, const S& weight) {
   if (into.state.empty()) {
@@ -359,8 +470,14 @@ SegmentMarginals<S> data_marginals(const Mdp<S>& mdp, const DataDistribution<S>&
 
 template <class S>
 SegmentMarginals<S> open_loop_marginals(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h) {
+  return open_loop_marginals(mdp, data, start, h, count_supported_chunks(mdp, data, start, h));
+}
+
+template <class S>
+SegmentMarginals<S> open_loop_marginals(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h,
+                                        std::uint64_t supported_chunks) {
   return mixed(data, start, [&](int i) {
-    return component_open_loop_marginals(mdp, data.components[static_cast<std::size_t>(i)], start, h);
+    return component_open_loop_marginals(mdp, data.components[static_cast<std::size_t>(i)], start, h, supported_chunks);
   });
 }
 

@@ -154,8 +154,11 @@ SegmentMarginals<S> component_marginals(const Mdp<S>& mdp, const Component<S>& c
 // a_{t:t+h} from the component's own segment distribution and execute it
 // blind. For Markov behaviour, a recursion on the pair (data state x,
 // open-loop state y): the data path generates the actions, y follows them.
+// supported_chunks = |supp(P_D(a_{t:t+h} | s_t))| (count_supported_chunks)
+// chooses between two recursions that give the same P°.
 template <class S>
-SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Component<S>& c, int start, int h);
+SegmentMarginals<S> component_open_loop_marginals(const Mdp<S>& mdp, const Component<S>& c, int start, int h,
+                                                  std::uint64_t supported_chunks);
 
 template <class S>
 void accumulate(SegmentMarginals<S>& into, const SegmentMarginals<S>& m, const S& weight);
@@ -170,6 +173,9 @@ SegmentMarginals<S> data_marginals(const Mdp<S>& mdp, const DataDistribution<S>&
 // the chunk law, so P°_D is the same mixture of the components' P°.
 template <class S>
 SegmentMarginals<S> open_loop_marginals(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h);
+template <class S>
+SegmentMarginals<S> open_loop_marginals(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h,
+                                        std::uint64_t supported_chunks);
 
 // Compiled once per scalar in mdp/distributions.cpp.
 #define OLC_DISTRIBUTIONS_INSTANTIATIONS(PREFIX, S)                                                                    \
@@ -181,12 +187,14 @@ SegmentMarginals<S> open_loop_marginals(const Mdp<S>& mdp, const DataDistributio
   PREFIX template SegmentMarginals<S> component_marginals<S>(const Mdp<S>& mdp, const Component<S>& c, int start,      \
                                                              int length, std::optional<int> first_action);             \
   PREFIX template SegmentMarginals<S> component_open_loop_marginals<S>(const Mdp<S>& mdp, const Component<S>& c,       \
-                                                                       int start, int h);                              \
+                                                                       int start, int h, std::uint64_t chunks);        \
   PREFIX template void accumulate<S>(SegmentMarginals<S> & into, const SegmentMarginals<S>& m, const S& weight);       \
   PREFIX template SegmentMarginals<S> data_marginals<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, \
                                                         int length, std::optional<int> first_action);                  \
   PREFIX template SegmentMarginals<S> open_loop_marginals<S>(const Mdp<S>& mdp, const DataDistribution<S>& data,       \
-                                                             int start, int h);
+                                                             int start, int h);                                        \
+  PREFIX template SegmentMarginals<S> open_loop_marginals<S>(const Mdp<S>& mdp, const DataDistribution<S>& data,       \
+                                                             int start, int h, std::uint64_t chunks);
 OLC_FOR_EACH_SCALAR(OLC_DISTRIBUTIONS_INSTANTIATIONS, extern)
 
 }  // namespace olc

@@ -3,8 +3,8 @@
 
 #include <cstdint>
 #include <istream>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "mdp/data.hpp"

@@ -99,7 +99,7 @@ DenseAccumulator<S>& scratch_accumulator(int slot, std::size_t n) {
 }
 
 // Slots of scratch_accumulator, one per independent use.
-enum ScratchSlot : int { kForwardSlot = 0, kBackwardSlot = 1, kMarginalSlot = 2, kPairSlot = 3 };
+enum ScratchSlot : int { kForwardSlot = 0, kBackwardSlot = 1, kMarginalSlot = 2, kPairSlot = 3, kStateActionSlot = 4 };
 
 // Terms added under 64-bit keys and summed per key at the end (a sort, no
 // allocation per term): sums over many lists whose keys repeat across them.

@@ -79,19 +79,21 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   Analysis<S> a;
   a.instance = &instance;
   a.scale = reward_scale(mdp);
-  run_control().begin("the data's support");
-  check_support_closed(mdp, instance.data, h);
-  a.support = support_states(instance.data);
-  run_control().begin("chunk enumeration");
-  if (options.chunks) a.supported_chunks = check_chunk_limit(mdp, instance.data, h, options.limits.max_chunks);
+  // D's index: every stage below reads D's laws, P°_D and its chunks from it.
+  run_control().begin("the data's index");
+  IndexParts parts;
+  parts.strong = parts.chunks = options.chunks;
+  auto index = build_data_index(mdp, instance.data, h, n, parts, options.limits.max_chunks);
+  a.support = index.support;
+  a.supported_chunks = index.supported_chunks;
+  a.index_nodes = index.prefix_nodes;
+  a.index_entries = index.entries;
   a.errors = error_model(instance, a.supported_chunks);
   const std::uint64_t max_nodes = options.limits.max_prefix_nodes();
-  attempt(a, "olc", [&] {
-    a.olc = open_loop_consistency(mdp, instance.data, h, {options.chunks, options.limits.max_chunks});
-  });
+  attempt(a, "olc", [&] { a.olc = open_loop_consistency(index); });
   run_control().begin("V*");
   a.optimal = optimal_values(mdp);
-  attempt(a, "Vhat_ac", [&] { a.vhat_ac = behaviour_chunk_value(mdp, instance.data, h, &a.vhat_ac_error); });
+  attempt(a, "Vhat_ac", [&] { a.vhat_ac = behaviour_chunk_value(mdp, index, &a.vhat_ac_error); });
   a.uncovered = options.uncovered;
   // The other reading of uncovered states, kept where it differs.
   auto other_reading = [&](const char* quantity, const ExecutedValue<S>& value, auto compute) {
@@ -107,7 +109,7 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
     if (values_differ(value, other, states)) a.other_uncovered.emplace(quantity, std::move(other));
   };
   attempt(a, "V_ac", [&] {
-    auto compute = [&](Completion c) { return cloned_chunk_policy_value(mdp, instance.data, h, max_nodes, "V_ac", c); };
+    auto compute = [&](Completion c) { return cloned_chunk_policy_value(mdp, index, max_nodes, "V_ac", c); };
     a.v_ac = compute(options.uncovered);
     other_reading("V_ac", a.v_ac, compute);
   });
@@ -122,13 +124,14 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   if (a.data_star_optimal.optimal == Truth::no) a.data_star_not_optimal = a.data_star_optimal.witness;
   a.state_support_gap = state_support_gap(mdp, instance.data, a.data_star.data);
   a.star_closure_gap = star_closure_gap(mdp, a.data_star.data, h);
-  attempt(a, "olc_star", [&] {
-    a.olc_star = open_loop_consistency(mdp, a.data_star.data, h, {options.chunks, options.limits.max_chunks});
-  });
+  // D*'s index: P°_D* and its strong terms (D* need not be closed).
+  IndexParts star_parts;
+  star_parts.closed = star_parts.data = star_parts.first_actions = false;
+  star_parts.strong = options.chunks;
+  const auto star_index = build_data_index(mdp, a.data_star.data, h, h, star_parts, options.limits.max_chunks);
+  attempt(a, "olc_star", [&] { a.olc_star = open_loop_consistency(star_index); });
   attempt(a, "V~_ac", [&] {
-    auto compute = [&](Completion c) {
-      return cloned_chunk_policy_value(mdp, a.data_star.data, h, max_nodes, "V~_ac", c);
-    };
+    auto compute = [&](Completion c) { return cloned_chunk_policy_value(mdp, star_index, max_nodes, "V~_ac", c); };
     a.v_tilde_ac = compute(options.uncovered);
     other_reading("V~_ac", a.v_tilde_ac, compute);
   });
@@ -137,15 +140,15 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
     a.flagged_optimal = collected_optimally(mdp, a.flagged, instance.segment_length(), a.optimal);
   run_control().begin("determinism and delta_n");
   a.determinism = determinism(mdp);
-  a.suboptimality = data_suboptimality(mdp, instance.data, n, a.optimal.V, a.optimal.Q);
-  if (attempt(a, "Vhat+_n", [&] { a.nstep = nstep_fixed_point(mdp, instance.data, n); }))
+  a.suboptimality = data_suboptimality(mdp, index, a.optimal.V, a.optimal.Q);
+  if (attempt(a, "Vhat+_n", [&] { a.nstep = nstep_fixed_point(mdp, index); }))
     a.v_plus_n = closed_loop_value(mdp, a.nstep.best);
   else
     a.not_evaluated.emplace("V+_n", a.not_evaluated.at("Vhat+_n"));
   if (options.chunks) {
     a.have_chunks = true;
-    const bool fixed_point = attempt(
-        a, "Vhat+_ac", [&] { a.fixed_point = chunked_fixed_point(mdp, instance.data, h, options.limits.max_chunks); });
+    const bool fixed_point = attempt(a, "Vhat+_ac", [&] { a.fixed_point = chunked_fixed_point(mdp, index); });
+    for (auto& at : index.at) at.chunks = {};  // read once: the fixed point keeps what it needs
     // After the fixed point, whose chunk lists spare a walk of D.
     attempt(a, "chunk_support", [&] {
       a.chunk_support_gap =

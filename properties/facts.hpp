@@ -109,6 +109,9 @@ struct Analysis {
   ErrorModel<S> errors;
   std::vector<int> support;
   std::uint64_t supported_chunks = 0;
+  // The size of D's index: prefix nodes of its chunk walk and the entries of
+  // their distributions (the work measure W; 0 without chunks).
+  std::uint64_t index_nodes = 0, index_entries = 0;
   OlcResult<S> olc;
   OptimalValues<S> optimal;
   std::map<int, S> vhat_ac;

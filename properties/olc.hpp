@@ -9,6 +9,7 @@
 
 #include "mdp/chunk_limit.hpp"
 #include "mdp/chunk_tree.hpp"
+#include "mdp/data_index.hpp"
 #include "mdp/limits.hpp"
 #include "mdp/parallel.hpp"
 #include "mdp/run_control.hpp"
@@ -35,15 +36,6 @@ struct OlcResult {
   bool strong_computed = false;
 };
 
-// max over h' of the weak terms eq:weakoc (h' < h) and eq:weakoc2 (h' = h).
-template <class S>
-std::pair<S, int> weak_olc_at(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h);
-
-// The chunk terms of eq:strongoc at one start state: max over supported chunks
-// and h' = 1..h of D_TV(T(s_{t+h'} | s_t, a_{t:t+h'}) || P_D(s_{t+h'} | s_t, a_{t:t+h})).
-template <class S>
-void strong_chunk_terms_at(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h, OlcAtState<S>& at);
-
 struct OlcOptions {
   bool strong = true;
   std::uint64_t max_chunks = Limits{}.max_chunks;  // over all start states
@@ -52,15 +44,15 @@ struct OlcOptions {
 template <class S>
 OlcResult<S> open_loop_consistency(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
                                    const OlcOptions& options = {});
+// From D's index (built with open_loop; strong when it holds the strong terms).
+template <class S>
+OlcResult<S> open_loop_consistency(const DataIndex<S>& index);
 
 // Compiled once per scalar in properties/olc.cpp.
-#define OLC_OLC_INSTANTIATIONS(PREFIX, S)                                                                             \
-  PREFIX template std::pair<S, int> weak_olc_at<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int start,     \
-                                                   int h);                                                            \
-  PREFIX template void strong_chunk_terms_at<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int start, int h, \
-                                                OlcAtState<S>& at);                                                   \
-  PREFIX template OlcResult<S> open_loop_consistency<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,    \
-                                                        const OlcOptions& options);
+#define OLC_OLC_INSTANTIATIONS(PREFIX, S)                                                                          \
+  PREFIX template OlcResult<S> open_loop_consistency<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, \
+                                                        const OlcOptions& options);                                \
+  PREFIX template OlcResult<S> open_loop_consistency<S>(const DataIndex<S>& index);
 OLC_FOR_EACH_SCALAR(OLC_OLC_INSTANTIATIONS, extern)
 
 }  // namespace olc

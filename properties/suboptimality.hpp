@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "mdp/data_index.hpp"
 #include "mdp/distributions.hpp"
 
 namespace olc {
@@ -28,10 +29,16 @@ struct Suboptimality {
 template <class S>
 Suboptimality<S> data_suboptimality(const Mdp<S>& mdp, const DataDistribution<S>& data, int n, const std::vector<S>& V,
                                     const std::vector<S>& Q);
+// From D's index (built with first_actions, over n steps).
+template <class S>
+Suboptimality<S> data_suboptimality(const Mdp<S>& mdp, const DataIndex<S>& index, const std::vector<S>& V,
+                                    const std::vector<S>& Q);
 
 // Compiled once per scalar in properties/suboptimality.cpp.
 #define OLC_SUBOPTIMALITY_INSTANTIATIONS(PREFIX, S)                                                                 \
   PREFIX template Suboptimality<S> data_suboptimality<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int n, \
+                                                         const std::vector<S>& V, const std::vector<S>& Q);         \
+  PREFIX template Suboptimality<S> data_suboptimality<S>(const Mdp<S>& mdp, const DataIndex<S>& index,              \
                                                          const std::vector<S>& V, const std::vector<S>& Q);
 OLC_FOR_EACH_SCALAR(OLC_SUBOPTIMALITY_INSTANTIATIONS, extern)
 

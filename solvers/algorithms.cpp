@@ -22,8 +22,8 @@ AlgorithmModel<S> algorithm_model(const Mdp<S>& mdp, const DataDistribution<S>& 
     std::map<std::vector<int>, int> critic_index;
     // Unnormalised sums per critic key: P(k), E[R 1{k}], P(s_{t+m}, k).
     for_each_supported_chunk(mdp, data, state.state, shape.backup, [&](const ChunkLeaf<S>& leaf) {
-      detail::require_inside(mdp, data, starts, state.state, leaf.joint[static_cast<std::size_t>(shape.backup)],
-                             shape.backup, what);
+      detail::require_inside(mdp, starts, state.state, leaf.joint[static_cast<std::size_t>(shape.backup)], shape.backup,
+                             what);
       std::vector<int> key(leaf.actions.begin(), leaf.actions.begin() + shape.critic);
       auto [it, inserted] = critic_index.try_emplace(key, static_cast<int>(state.critic.size()));
       if (inserted) state.critic.push_back({key, S(0), Option<S>{S(0), model.discount, {}}});

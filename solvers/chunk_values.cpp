@@ -4,17 +4,6 @@
 
 namespace olc::detail {
 
-template <class S>
-S expected_return(const Mdp<S>& mdp, const SegmentMarginals<S>& m, int length) {
-  S total(0), discount(1);
-  for (int k = 0; k < length; ++k) {
-    for (const auto& [xa, p] : m.state_action[static_cast<std::size_t>(k)])
-      total += discount * p * mdp.reward(xa.first, xa.second);
-    discount *= mdp.gamma;
-  }
-  return total;
-}
-
 template <class S, class D>
 std::vector<std::pair<int, S>> list_of(const D& d, const S& scale) {
   std::vector<std::pair<int, S>> out;
@@ -31,25 +20,15 @@ std::vector<std::pair<int, S>> as_list(const SparseDistribution<S>& d, const S& 
   return list_of(d, scale);
 }
 
-template <class S, class D>
-void require_reached_inside(const Mdp<S>& mdp, const std::map<int, S>& starts, int from, const D& reached, int length,
-                            const char* what) {
+template <class S>
+void require_inside(const Mdp<S>& mdp, const std::map<int, S>& starts, int from, const SparseDistribution<S>& reached,
+                    int length, const char* what) {
   for (const auto& [x, p] : reached)
     if (p != S(0) && !starts.count(x) && !mdp.is_terminal(x))
       throw UndefinedQuantity(std::string(what) + ": the data reaches s_{t+" + std::to_string(length) + "} = '" +
                               mdp.state_names[static_cast<std::size_t>(x)] + "' from '" +
                               mdp.state_names[static_cast<std::size_t>(from)] +
                               "', which is never a start state of the data");
-}
-template <class S>
-void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
-                    const StateDistribution<S>& reached, int length, const char* what) {
-  require_reached_inside(mdp, starts, from, reached, length, what);
-}
-template <class S>
-void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
-                    const SparseDistribution<S>& reached, int length, const char* what) {
-  require_reached_inside(mdp, starts, from, reached, length, what);
 }
 
 template <class S>
@@ -65,63 +44,83 @@ OLC_FOR_EACH_SCALAR(OLC_CHUNK_VALUES_DETAIL_INSTANTIATIONS, )
 
 namespace olc {
 
+namespace {
+// The first start state (in support order) where a part is undefined: its reason.
+template <class S, class Reason>
+void require_defined(const DataIndex<S>& index, Reason reason) {
+  for (const auto& at : index.at)
+    if (!reason(at).empty()) throw UndefinedQuantity(reason(at));
+}
+}  // namespace
+
 template <class S>
 std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, S* error_bound) {
-  auto starts = start_distribution(data);
+  IndexParts parts;
+  parts.closed = parts.first_actions = parts.open_loop = false;
+  return behaviour_chunk_value(mdp, build_data_index(mdp, data, h, h, parts), error_bound);
+}
+
+template <class S>
+std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataIndex<S>& index, S* error_bound) {
+  const int h = index.h;
   SemiMdp<S> model;
   model.options.resize(static_cast<std::size_t>(mdp.num_states()));
   const S gh = power(mdp.gamma, h);
-  const auto support = support_states(data);
-  auto options = parallel_map<S>(support.size(), [&](std::size_t i) {
-    auto m = data_marginals(mdp, data, support[i], h);
-    detail::require_inside(mdp, data, starts, support[i], m.state[static_cast<std::size_t>(h)], h, "Vhat_ac");
-    return Option<S>{detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])};
-  });
-  for (std::size_t i = 0; i < support.size(); ++i)
-    model.options[static_cast<std::size_t>(support[i])].push_back(options[i]);
+  for (const auto& at : index.at) {
+    detail::require_inside(mdp, index.start, at.state, at.data.end, h, "Vhat_ac");
+    model.options[static_cast<std::size_t>(at.state)].push_back(
+        Option<S>{at.data.reward, gh, detail::as_list(at.data.end)});
+  }
   auto solution = solve_semi_mdp(model, true);
   if (error_bound) *error_bound = solution.error_bound;
-  return detail::restrict_to(solution.value, starts);
+  return detail::restrict_to(solution.value, index.start);
 }
 
 template <class S>
 ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
                                            std::uint64_t max_nodes, const char* what, Completion completion) {
+  IndexParts parts;
+  parts.closed = parts.data = parts.first_actions = false;
+  return cloned_chunk_policy_value(mdp, build_data_index(mdp, data, h, h, parts), max_nodes, what, completion);
+}
+
+template <class S>
+ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataIndex<S>& index, std::uint64_t max_nodes,
+                                           const char* what, Completion completion) {
+  const int h = index.h;
+  require_defined(index, [](const IndexedStart<S>& at) -> const std::string& { return at.open_loop_undefined; });
   std::vector<std::vector<Option<S>>> covered(static_cast<std::size_t>(mdp.num_states()));
   const S gh = power(mdp.gamma, h);
-  const auto support = support_states(data);
-  auto options = parallel_map<S>(support.size(), [&](std::size_t i) {
-    auto m = open_loop_marginals(mdp, data, support[i], h);
-    return Option<S>{detail::expected_return(mdp, m, h), gh, detail::as_list(m.state[static_cast<std::size_t>(h)])};
-  });
-  for (std::size_t i = 0; i < support.size(); ++i) covered[static_cast<std::size_t>(support[i])].push_back(options[i]);
+  for (const auto& at : index.at)
+    covered[static_cast<std::size_t>(at.state)].push_back(
+        Option<S>{at.open_loop.reward, gh, detail::as_list(at.open_loop.end)});
   return chunk_executed_value(mdp, h, covered, max_nodes, what, completion);
 }
 
 template <class S>
 ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
                                          std::uint64_t max_chunks) {
-  check_chunk_limit(mdp, data, h, max_chunks);
-  auto starts = start_distribution(data);
+  IndexParts parts;
+  parts.closed = parts.data = parts.first_actions = parts.open_loop = false;
+  parts.chunks = true;
+  return chunked_fixed_point(mdp, build_data_index(mdp, data, h, h, parts, max_chunks));
+}
+
+template <class S>
+ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataIndex<S>& index) {
+  const int h = index.h;
   ChunkedFixedPoint<S> out;
   SemiMdp<S> model;
   model.options.resize(static_cast<std::size_t>(mdp.num_states()));
   const S gh = power(mdp.gamma, h);
-  for (const auto& start : starts) {
-    const int s = start.first;  // a copy: clang 14 cannot capture a structured binding
-    for_each_supported_chunk(mdp, data, s, h, [&](const ChunkLeaf<S>& leaf) {
-      const S inverse = S(1) / leaf.probability;
-      S reward(0), discount(1);
-      for (int k = 0; k < h; ++k) {
-        for (const auto& [x, q] : leaf.joint[static_cast<std::size_t>(k)])
-          reward += discount * q * inverse * mdp.reward(x, leaf.actions[static_cast<std::size_t>(k)]);
-        discount *= mdp.gamma;
-      }
-      detail::require_inside(mdp, data, starts, s, leaf.joint[static_cast<std::size_t>(h)], h, "Qhat+_ac");
-      Option<S> nominal{reward, gh, detail::as_list(leaf.joint[static_cast<std::size_t>(h)], inverse)};
+  for (const auto& at : index.at) {
+    const int s = at.state;
+    for (const auto& chunk : at.chunks) {
+      detail::require_inside(mdp, index.start, s, chunk.given.end, h, "Qhat+_ac");
+      Option<S> nominal{chunk.given.reward, gh, detail::as_list(chunk.given.end)};
       model.options[static_cast<std::size_t>(s)].push_back(nominal);
-      out.chunks[s].push_back({leaf.actions, leaf.probability, S(0), std::move(nominal)});
-    });
+      out.chunks[s].push_back({chunk.actions, chunk.probability, S(0), std::move(nominal)});
+    }
   }
   auto solution = solve_semi_mdp(model, true);
   out.error_bound = solution.error_bound;
@@ -159,23 +158,26 @@ OptimalChunkValues<S> optimal_chunk_value(const Mdp<S>& mdp, int h, std::uint64_
 
 template <class S>
 NStepFixedPoint<S> nstep_fixed_point(const Mdp<S>& mdp, const DataDistribution<S>& data, int n) {
-  auto starts = start_distribution(data);
+  IndexParts parts;
+  parts.closed = parts.data = parts.open_loop = false;
+  return nstep_fixed_point(mdp, build_data_index(mdp, data, n, n, parts));
+}
+
+template <class S>
+NStepFixedPoint<S> nstep_fixed_point(const Mdp<S>& mdp, const DataIndex<S>& index) {
+  const int n = index.n;
   SemiMdp<S> model;
   model.options.resize(static_cast<std::size_t>(mdp.num_states()));
   std::map<int, std::vector<int>> option_action;
   const S gn = power(mdp.gamma, n);
-  for (const auto& [s, p] : starts) {
-    auto m = data_marginals(mdp, data, s, n);
-    for (const auto& [xa, q] : m.state_action[0]) {
-      if (q == S(0)) continue;
-      int a = xa.second;
-      auto joint = data_marginals(mdp, data, s, n, a);
-      const S inverse = S(1) / q;
-      detail::require_inside(mdp, data, starts, s, joint.state[static_cast<std::size_t>(n)], n, "Qhat+_n");
+  for (const auto& at : index.at) {
+    const int s = at.state;
+    for (const auto& first : at.first_actions) {
+      const S inverse = S(1) / first.probability;
+      detail::require_inside(mdp, index.start, s, first.given.end, n, "Qhat+_n");
       model.options[static_cast<std::size_t>(s)].push_back(
-          {detail::expected_return(mdp, joint, n) * inverse, gn,
-           detail::as_list(joint.state[static_cast<std::size_t>(n)], inverse)});
-      option_action[s].push_back(a);
+          {first.given.reward * inverse, gn, detail::as_list(first.given.end, inverse)});
+      option_action[s].push_back(first.action);
     }
   }
   auto solution = solve_semi_mdp(model, true);

@@ -10,6 +10,7 @@
 
 #include "mdp/chunk_limit.hpp"
 #include "mdp/chunk_tree.hpp"
+#include "mdp/data_index.hpp"
 #include "mdp/limits.hpp"
 #include "mdp/parallel.hpp"
 #include "solvers/executed_value.hpp"
@@ -18,35 +19,23 @@ namespace olc {
 
 namespace detail {
 
-// sum_k gamma^k sum_{x,a} P(s_k = x, a_k = a) r(x, a), from segment marginals.
-template <class S>
-S expected_return(const Mdp<S>& mdp, const SegmentMarginals<S>& m, int length);
-
 template <class S>
 std::vector<std::pair<int, S>> as_list(const StateDistribution<S>& d, const S& scale = S(1));
 template <class S>
 std::vector<std::pair<int, S>> as_list(const SparseDistribution<S>& d, const S& scale = S(1));
 
 template <class S>
-void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
-                    const StateDistribution<S>& reached, int length, const char* what);
-template <class S>
-void require_inside(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/, const std::map<int, S>& starts, int from,
-                    const SparseDistribution<S>& reached, int length, const char* what);
+void require_inside(const Mdp<S>& mdp, const std::map<int, S>& starts, int from, const SparseDistribution<S>& reached,
+                    int length, const char* what);
 
 template <class S>
 std::map<int, S> restrict_to(const std::vector<S>& value, const std::map<int, S>& keys);
 
 // Compiled once per scalar in solvers/chunk_values.cpp.
 #define OLC_CHUNK_VALUES_DETAIL_INSTANTIATIONS(PREFIX, S)                                                     \
-  PREFIX template S expected_return<S>(const Mdp<S>& mdp, const SegmentMarginals<S>& m, int length);          \
   PREFIX template std::vector<std::pair<int, S>> as_list<S>(const StateDistribution<S>& d, const S& scale);   \
   PREFIX template std::vector<std::pair<int, S>> as_list<S>(const SparseDistribution<S>& d, const S& scale);  \
-  PREFIX template void require_inside<S>(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/,              \
-                                         const std::map<int, S>& starts, int from,                            \
-                                         const StateDistribution<S>& reached, int length, const char* what);  \
-  PREFIX template void require_inside<S>(const Mdp<S>& mdp, const DataDistribution<S>& /*data*/,              \
-                                         const std::map<int, S>& starts, int from,                            \
+  PREFIX template void require_inside<S>(const Mdp<S>& mdp, const std::map<int, S>& starts, int from,         \
                                          const SparseDistribution<S>& reached, int length, const char* what); \
   PREFIX template std::map<int, S> restrict_to<S>(const std::vector<S>& value, const std::map<int, S>& keys);
 OLC_FOR_EACH_SCALAR(OLC_CHUNK_VALUES_DETAIL_INSTANTIATIONS, extern)
@@ -54,14 +43,22 @@ OLC_FOR_EACH_SCALAR(OLC_CHUNK_VALUES_DETAIL_INSTANTIATIONS, extern)
 }  // namespace detail
 
 // thm:bcvbias: Vhat_ac(s) = E_{P_D(.|s)}[R_{t:t+h} + gamma^h Vhat_ac(s_{t+h})] on supp(P_D(s_t)).
+// Each value below reads D's index (mdp/data_index.hpp) when given one built
+// with the parts it needs; the forms taking D build that index first.
 template <class S>
 std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
                                        S* error_bound = nullptr);
+template <class S>
+std::map<int, S> behaviour_chunk_value(const Mdp<S>& mdp, const DataIndex<S>& index, S* error_bound = nullptr);
 
 // thm:bcvbias: V_ac, the true value of s_t -> P_D(a_{t:t+h} | s_t) executed
 // open-loop in chunks: one chunk step is P°_D.
 template <class S>
 ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
+                                           std::uint64_t max_nodes = Limits{}.max_prefix_nodes(),
+                                           const char* what = "V_ac", Completion completion = Completion::chunk);
+template <class S>
+ExecutedValue<S> cloned_chunk_policy_value(const Mdp<S>& mdp, const DataIndex<S>& index,
                                            std::uint64_t max_nodes = Limits{}.max_prefix_nodes(),
                                            const char* what = "V_ac", Completion completion = Completion::chunk);
 
@@ -91,6 +88,8 @@ struct ChunkedFixedPoint {
 template <class S>
 ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
                                          std::uint64_t max_chunks = Limits{}.max_chunks);
+template <class S>
+ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataIndex<S>& index);
 
 // pi-bullet (thm:suboptdqc): the first action of every tied pi+_ac chunk.
 inline std::map<int, std::vector<int>> first_actions(const std::map<int, std::vector<std::vector<int>>>& chunks) {
@@ -132,11 +131,19 @@ struct NStepFixedPoint {
 // eq:nsp: Qhat+_n(s, a) = E_{P_D(.|s, a)}[R_{t:t+n} + gamma^n max_a' Qhat+_n(s_{t+n}, a')].
 template <class S>
 NStepFixedPoint<S> nstep_fixed_point(const Mdp<S>& mdp, const DataDistribution<S>& data, int n);
+template <class S>
+NStepFixedPoint<S> nstep_fixed_point(const Mdp<S>& mdp, const DataIndex<S>& index);
 
 // Compiled once per scalar in solvers/chunk_values.cpp.
 #define OLC_CHUNK_VALUES_INSTANTIATIONS(PREFIX, S)                                                                     \
   PREFIX template std::map<int, S> behaviour_chunk_value<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, \
                                                             S* error_bound);                                           \
+  PREFIX template std::map<int, S> behaviour_chunk_value<S>(const Mdp<S>& mdp, const DataIndex<S>& index,              \
+                                                            S* error_bound);                                           \
+  PREFIX template ExecutedValue<S> cloned_chunk_policy_value<S>(                                                       \
+      const Mdp<S>& mdp, const DataIndex<S>& index, std::uint64_t max_nodes, const char* what, Completion completion); \
+  PREFIX template ChunkedFixedPoint<S> chunked_fixed_point<S>(const Mdp<S>& mdp, const DataIndex<S>& index);           \
+  PREFIX template NStepFixedPoint<S> nstep_fixed_point<S>(const Mdp<S>& mdp, const DataIndex<S>& index);               \
   PREFIX template ExecutedValue<S> cloned_chunk_policy_value<S>(const Mdp<S>& mdp, const DataDistribution<S>& data,    \
                                                                 int h, std::uint64_t max_nodes, const char* what,      \
                                                                 Completion completion);                                \

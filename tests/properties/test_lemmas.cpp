@@ -237,7 +237,7 @@ TEST(LemmaTtvbf, ForkRewardTermByHand) {
   auto reward = [&](const std::pair<int, int>& xa) { return mdp.reward(xa.first, xa.second); };
   EXPECT_EQ(expectation(data.state_action[1], reward), Rational(1, 2));
   EXPECT_EQ(expectation(open.state_action[1], reward), Rational(5, 16));
-  const Rational gap = detail::expected_return(mdp, data, 2) - detail::expected_return(mdp, open, 2);
+  const Rational gap = expected_return(mdp, data, 2) - expected_return(mdp, open, 2);
   EXPECT_EQ(gap, Rational(27, 160));
   EXPECT_LE(abs_value(gap), mdp.gamma * eps);
 }
