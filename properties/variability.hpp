@@ -16,6 +16,7 @@
 // (like mdp/chunk_tree.hpp) carrying the same per-component frontiers.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -97,41 +98,70 @@ inline int add_step(PathSteps& steps, int parent, int action, int state) {
   return static_cast<int>(steps.size()) - 1;
 }
 
+// The best and worst extension reaching one next state, while a step runs.
+template <class S>
+struct StepBest {
+  S hi, lo;
+  int hi_parent, hi_action, lo_parent, lo_action;
+};
+
+// Per-thread scratch of step_frontier: a dense array over next states with a
+// stamp per entry (the current step's entries) and the states touched.
+template <class S>
+struct StepScratch {
+  std::vector<StepBest<S>> best;
+  std::vector<std::uint32_t> stamp;
+  std::uint32_t generation = 0;
+  std::vector<int> touched;
+  void begin(std::size_t n) {
+    if (best.size() < n) best.resize(n), stamp.resize(n, 0);
+    touched.clear();
+    if (++generation == 0) std::fill(stamp.begin(), stamp.end(), 0), generation = 1;
+  }
+};
+
+// At most one action: what a chunk's prefix allows at a state (no allocation).
+struct ActionOrNone {
+  int action = -1;
+  const int* begin() const { return &action; }
+  const int* end() const { return &action + (action >= 0 ? 1 : 0); }
+};
+
 // One step of the dynamic programme: from every frontier state, the actions
 // `allowed(state)` says are supported (each with the paths it extends), then
 // every T-possible next state. Steps are added for the extremes kept only.
 template <class S, class Allowed>
 Frontier<S> step_frontier(const Mdp<S>& mdp, PathSteps& steps, const Frontier<S>& frontier, const S& discount,
                           Allowed&& allowed) {
-  struct Best {
-    S hi, lo;
-    int hi_parent, hi_action, lo_parent, lo_action;
-  };
-  std::map<int, Best> best;  // per next state; the first offered wins ties
+  thread_local StepScratch<S> scratch;
+  scratch.begin(static_cast<std::size_t>(mdp.num_states()));
   for (const auto& [x, ends] : frontier)
     for (int a : allowed(x)) {
       const S r = discount * mdp.reward(x, a);
       for (const auto& t : mdp.next(x, a)) {
         if (t.probability == S(0)) continue;
         S hi = ends.max.value + r, lo = ends.min.value + r;
-        auto it = best.find(t.next);
-        if (it == best.end()) {
-          best.emplace(t.next, Best{std::move(hi), std::move(lo), ends.max.step, a, ends.min.step, a});
+        const auto y = static_cast<std::size_t>(t.next);
+        if (scratch.stamp[y] != scratch.generation) {  // the first offered wins ties
+          scratch.stamp[y] = scratch.generation;
+          scratch.touched.push_back(t.next);
+          scratch.best[y] = StepBest<S>{std::move(hi), std::move(lo), ends.max.step, a, ends.min.step, a};
           continue;
         }
-        if (hi > it->second.hi)
-          it->second.hi = std::move(hi), it->second.hi_parent = ends.max.step, it->second.hi_action = a;
-        if (lo < it->second.lo)
-          it->second.lo = std::move(lo), it->second.lo_parent = ends.min.step, it->second.lo_action = a;
+        auto& b = scratch.best[y];
+        if (hi > b.hi) b.hi = std::move(hi), b.hi_parent = ends.max.step, b.hi_action = a;
+        if (lo < b.lo) b.lo = std::move(lo), b.lo_parent = ends.min.step, b.lo_action = a;
       }
     }
+  std::sort(scratch.touched.begin(), scratch.touched.end());
   Frontier<S> next;
-  for (auto& [y, b] : best) {
+  for (int y : scratch.touched) {
+    auto& b = scratch.best[static_cast<std::size_t>(y)];
     const int hi_step = add_step(steps, b.hi_parent, b.hi_action, y);
     const int lo_step = b.lo_parent == b.hi_parent && b.lo_action == b.hi_action
                             ? hi_step
                             : add_step(steps, b.lo_parent, b.lo_action, y);
-    next.emplace(y, Ends<S>{{std::move(b.hi), hi_step}, {std::move(b.lo), lo_step}});
+    next.emplace_hint(next.end(), y, Ends<S>{{std::move(b.hi), hi_step}, {std::move(b.lo), lo_step}});
   }
   return next;
 }
@@ -163,7 +193,6 @@ SegmentPath<S> spelled_out(const PathSteps& steps, const PathEnd<S>& end);
 
 template <class S>
 Extremes<S> spelled_out(const PathSteps& steps, const Ends<S>& ends);
-
 
 template <class S>
 std::vector<int> supported_actions(const ActionDistribution<S>& row);
@@ -230,8 +259,8 @@ struct GlobalWalker {
       if (const auto* b = std::get_if<MarkovBehaviour<S>>(&c.behaviour)) {
         g.paths = step_frontier(mdp, steps, f.paths, discount, [&](int x) {
           for (const auto& [a, q] : policy_at(mdp, c, *b, k, x, start))
-            if (a == action && q != S(0)) return std::vector<int>{a};
-          return std::vector<int>{};
+            if (a == action && q != S(0)) return ActionOrNone{a};
+          return ActionOrNone{};
         });
         if (g.paths.empty()) continue;
       } else if (std::holds_alternative<OpenLoopBehaviour<S>>(c.behaviour)) {
@@ -240,7 +269,7 @@ struct GlobalWalker {
         if (g.members.empty()) continue;
         // Blind execution: every T-possible path (P_{D°}(. | s_t, chunk) is the rollout).
         g.paths = step_frontier(mdp, steps, f.paths, discount, [&](int x) {
-          return mdp.available(x, action) ? std::vector<int>{action} : std::vector<int>{};
+          return mdp.available(x, action) ? ActionOrNone{action} : ActionOrNone{};
         });
       } else {
         for (int i : f.members)

@@ -556,13 +556,36 @@ std::optional<SemiMdp<double>> double_copy(const SemiMdp<Rational>& model) {
 
 }  // namespace
 
+namespace {
+// Many options over few states (the chunked fixed point of a small MDP: A^h
+// chunks per state): a round of policy iteration is one pass over the options
+// and one evaluation, at most a dense elimination over the states (n^3 / 3),
+// and a few rounds do what value iteration needs many passes over the options
+// for. Where that elimination costs more than a pass, value iteration.
+template <class S>
+bool prefer_policy_iteration(const SemiMdp<S>& model) {
+  double states = 0, entries = 0, options = 0;
+  for (const auto& list : model.options) {
+    if (list.empty()) continue;
+    ++states, options += static_cast<double>(list.size());
+    for (const auto& o : list) entries += static_cast<double>(o.next.size());
+  }
+  return options >= 16 * states && states * states * states / 3 <= entries;
+}
+}  // namespace
+
 template <class S>
 SemiMdpSolution<S> solve_semi_mdp(const SemiMdp<S>& model, bool maximize) {
   SemiMdpSolution<S> solution;
   if constexpr (ScalarTraits<S>::iterative_solves) {
     try {
-      solution = detail::value_iteration(model, maximize);
-      solution.method = "value iteration in double, certified error bound";
+      if (prefer_policy_iteration(model)) {
+        solution = detail::policy_iteration(model, maximize);
+        solution.method = "policy iteration in double (many options per state), SCC-wise sparse elimination";
+      } else {
+        solution = detail::value_iteration(model, maximize);
+        solution.method = "value iteration in double, certified error bound";
+      }
     } catch (const NotConvergedError&) {
       // Near gamma = 1 without span bounds value iteration can stop short of
       // its target; policy iteration solves each policy directly (and the
@@ -578,13 +601,17 @@ SemiMdpSolution<S> solve_semi_mdp(const SemiMdp<S>& model, bool maximize) {
       // Only a guess: where value iteration in double gives up (gamma near 1
       // without span bounds), exact policy iteration needs no guess.
       try {
-        guess = detail::value_iteration(*copy, maximize);
+        guess = prefer_policy_iteration(*copy) ? detail::policy_iteration(*copy, maximize)
+                                               : detail::value_iteration(*copy, maximize);
       } catch (const NotConvergedError&) {
       }
     }
     if (guess) {
       solution = detail::policy_iteration(model, maximize, &guess->choice);
-      solution.method = "policy iteration, warm-started by value iteration in double, SCC-wise sparse elimination";
+      solution.method =
+          prefer_policy_iteration(model)
+              ? "policy iteration, warm-started by policy iteration in double, SCC-wise sparse elimination"
+              : "policy iteration, warm-started by value iteration in double, SCC-wise sparse elimination";
     } else {
       solution = detail::policy_iteration(model, maximize);
       solution.method = "policy iteration from the first options, SCC-wise sparse elimination";
