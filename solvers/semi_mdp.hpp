@@ -71,6 +71,50 @@ S option_value(const Option<S>& o, const std::vector<S>& value) {
   return o.reward + o.discount * v;
 }
 
+namespace detail {
+// sum p * value[s] in rationals with one canonicalisation at the end: the
+// terms are added as integers over a running denominator, and only a term
+// whose denominator neither equals nor divides it costs a gcd. (Each GMP mpq
+// operation takes gcds; the values of one evaluation share denominators, and
+// a chunk's probabilities share powers of the same few.)
+inline Rational exact_dot(const std::vector<std::pair<int, Rational>>& next, const std::vector<Rational>& value) {
+  mpz_t num, den, term_num, term_den, g;
+  mpz_inits(num, den, term_num, term_den, g, nullptr);
+  mpz_set_ui(den, 1);
+  for (const auto& [s, p] : next) {
+    const auto* pq = p.backend().data();
+    const auto* vq = value[static_cast<std::size_t>(s)].backend().data();
+    if (mpz_sgn(mpq_numref(pq)) == 0 || mpz_sgn(mpq_numref(vq)) == 0) continue;
+    mpz_mul(term_num, mpq_numref(pq), mpq_numref(vq));
+    mpz_mul(term_den, mpq_denref(pq), mpq_denref(vq));
+    if (mpz_cmp(term_den, den) == 0) {
+      mpz_add(num, num, term_num);
+    } else if (mpz_divisible_p(den, term_den)) {
+      mpz_divexact(g, den, term_den);
+      mpz_addmul(num, term_num, g);
+    } else {  // num/den + tn/td = (num td/g + tn den/g) / (den td/g), g = gcd(den, td)
+      mpz_gcd(g, den, term_den);
+      mpz_divexact(term_den, term_den, g);
+      mpz_mul(num, num, term_den);
+      mpz_divexact(g, den, g);
+      mpz_addmul(num, term_num, g);
+      mpz_mul(den, den, term_den);
+    }
+  }
+  Rational out;
+  auto* q = out.backend().data();
+  mpz_swap(mpq_numref(q), num);
+  mpz_swap(mpq_denref(q), den);
+  mpq_canonicalize(q);
+  mpz_clears(num, den, term_num, term_den, g, nullptr);
+  return out;
+}
+}  // namespace detail
+
+inline Rational option_value(const Option<Rational>& o, const std::vector<Rational>& value) {
+  return o.reward + o.discount * detail::exact_dot(o.next, value);
+}
+
 // A linear solve stopped at its memory limit (linear_solve_memory,
 // mdp/limits.hpp): the factor of a component of `states` states outgrew it
 // after `rows` rows.
