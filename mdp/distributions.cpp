@@ -235,10 +235,32 @@ SegmentMarginals<S> open_loop_by_prefixes(const Mdp<S>& mdp, const Component<S>&
   const auto num_states = static_cast<std::size_t>(mdp.num_states());
   const int num_actions = mdp.num_actions();
   auto& step = scratch_accumulator<S>(kMarginalSlot, num_states);
-  // Sums over all prefixes of a depth, by state and by (state, action).
-  std::vector<SumByKey<S>> state_sum(static_cast<std::size_t>(h) + 1), pair_sum(static_cast<std::size_t>(h));
+  // Sums over all prefixes of a depth, by state and by (state, action): dense
+  // per-thread arrays per depth where they are small, sorted terms otherwise.
   const auto pair_key = [&](int y, int a) {
     return static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(num_actions) + static_cast<std::uint64_t>(a);
+  };
+  const std::uint64_t pairs = static_cast<std::uint64_t>(num_states) * static_cast<std::uint64_t>(num_actions);
+  const bool dense = (static_cast<std::uint64_t>(h) + 1) * (pairs + num_states) <= (std::uint64_t(1) << 22);
+  std::vector<SumByKey<S>> state_sum(dense ? 0 : static_cast<std::size_t>(h) + 1),
+      pair_sum(dense ? 0 : static_cast<std::size_t>(h));
+  std::vector<DenseAccumulator<S>*> state_dense, pair_dense;
+  if (dense)
+    for (int k = 0; k <= h; ++k) {
+      state_dense.push_back(&scratch_accumulator<S>(kFirstDepthSlot + 2 * k, num_states));
+      if (k < h) pair_dense.push_back(&scratch_accumulator<S>(kFirstDepthSlot + 2 * k + 1, pairs));
+    }
+  auto add_pair = [&](int k, int y, int a, S value) {
+    if (dense)
+      pair_dense[static_cast<std::size_t>(k)]->add(static_cast<int>(pair_key(y, a)), value);
+    else
+      pair_sum[static_cast<std::size_t>(k)].add(pair_key(y, a), std::move(value));
+  };
+  auto add_state = [&](int k, int y, S value) {
+    if (dense)
+      state_dense[static_cast<std::size_t>(k)]->add(y, value);
+    else
+      state_sum[static_cast<std::size_t>(k)].add(static_cast<std::uint64_t>(y), std::move(value));
   };
   struct Level {
     SparseDistribution<S> forward;  // alpha(x) = P(s_k = x, a_{0:k})
@@ -273,12 +295,11 @@ SegmentMarginals<S> open_loop_by_prefixes(const Mdp<S>& mdp, const Component<S>&
     for (const auto& [x, p] : pre) mass += p;
     for (const auto& [y, q] : top.blind) {
       if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);
-      pair_sum[static_cast<std::size_t>(k)].add(pair_key(y, a), mass * q);
+      add_pair(k, y, a, mass * q);
     }
     Level child;
     child.blind = detail::step_blind(mdp, top.blind, a, c, start, k);
-    for (const auto& [y, q] : child.blind)
-      state_sum[static_cast<std::size_t>(k) + 1].add(static_cast<std::uint64_t>(y), mass * q);
+    for (const auto& [y, q] : child.blind) add_state(k + 1, y, mass * q);
     if (k + 1 == h) continue;
     for (const auto& [x, p] : pre)
       for (const auto& t : mdp.next(x, a)) step.add(t.next, p * t.probability);
@@ -289,11 +310,16 @@ SegmentMarginals<S> open_loop_by_prefixes(const Mdp<S>& mdp, const Component<S>&
   const auto A = static_cast<std::uint64_t>(num_actions);
   for (int k = 0; k < h; ++k) {
     auto& sa = m.state_action[static_cast<std::size_t>(k)];
-    for (auto& [key, p] : pair_sum[static_cast<std::size_t>(k)].sums())
-      sa.emplace_hint(sa.end(), std::pair{static_cast<int>(key / A), static_cast<int>(key % A)}, std::move(p));
     auto& state = m.state[static_cast<std::size_t>(k) + 1];
-    for (auto& [y, p] : state_sum[static_cast<std::size_t>(k) + 1].sums())
-      state.emplace_hint(state.end(), static_cast<int>(y), std::move(p));
+    auto put = [&](auto&& pair_sums, auto&& state_sums) {
+      for (auto& [key, p] : pair_sums)
+        sa.emplace_hint(sa.end(), std::pair{static_cast<int>(key / A), static_cast<int>(key % A)}, std::move(p));
+      for (auto& [y, p] : state_sums) state.emplace_hint(state.end(), static_cast<int>(y), std::move(p));
+    };
+    if (dense)
+      put(pair_dense[static_cast<std::size_t>(k)]->take(), state_dense[static_cast<std::size_t>(k) + 1]->take());
+    else
+      put(pair_sum[static_cast<std::size_t>(k)].sums(), state_sum[static_cast<std::size_t>(k) + 1].sums());
   }
   return m;
 }

@@ -58,12 +58,18 @@ class DenseAccumulator {
     value_[i] = p;
   }
   bool empty() const { return touched_.empty(); }
-  // Ends the accumulation; the entries in state order.
+  // Ends the accumulation; the entries in state order (a scan of the stamps
+  // where the touched states are dense, a sort where they are few).
   SparseDistribution<S> take() {
-    std::sort(touched_.begin(), touched_.end());
     SparseDistribution<S> out;
     out.reserve(touched_.size());
-    for (int x : touched_) out.emplace_back(x, std::move(value_[static_cast<std::size_t>(x)]));
+    if (touched_.size() * 16 > value_.size()) {
+      for (std::size_t x = 0; x < value_.size(); ++x)
+        if (stamp_[x] == generation_) out.emplace_back(static_cast<int>(x), std::move(value_[x]));
+    } else {
+      std::sort(touched_.begin(), touched_.end());
+      for (int x : touched_) out.emplace_back(x, std::move(value_[static_cast<std::size_t>(x)]));
+    }
     clear();
     return out;
   }
@@ -99,7 +105,14 @@ DenseAccumulator<S>& scratch_accumulator(int slot, std::size_t n) {
 }
 
 // Slots of scratch_accumulator, one per independent use.
-enum ScratchSlot : int { kForwardSlot = 0, kBackwardSlot = 1, kMarginalSlot = 2, kPairSlot = 3, kStateActionSlot = 4 };
+enum ScratchSlot : int {
+  kForwardSlot = 0,
+  kBackwardSlot = 1,
+  kMarginalSlot = 2,
+  kPairSlot = 3,
+  kStateActionSlot = 4,
+  kFirstDepthSlot = 8  // and up: sums per depth (two per depth)
+};
 
 // Terms added under 64-bit keys and summed per key at the end (a sort, no
 // allocation per term): sums over many lists whose keys repeat across them.

@@ -148,7 +148,7 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
   if (options.chunks) {
     a.have_chunks = true;
     const bool fixed_point = attempt(a, "Vhat+_ac", [&] { a.fixed_point = chunked_fixed_point(mdp, index); });
-    for (auto& at : index.at) at.chunks = {};  // read once: the fixed point keeps what it needs
+    for (auto& at : index.at) at.chunks = {};  // released by the fixed point, or never read
     // After the fixed point, whose chunk lists spare a walk of D.
     attempt(a, "chunk_support", [&] {
       a.chunk_support_gap =
@@ -167,9 +167,7 @@ Analysis<S> compute_facts(const Instance<S>& instance, const AnalysisOptions& op
     attempt(a, "V*_ac", [&] { a.v_star_ac = optimal_chunk_value(mdp, h, max_nodes); });
     run_control().begin("theta_L");
     a.local_variability = local_variability(mdp, instance.data, h, a.optimal.V);
-    attempt(a, "theta_G", [&] {
-      a.global_variability = global_variability(mdp, instance.data, h, a.optimal.V, options.limits.max_chunks);
-    });
+    attempt(a, "theta_G", [&] { a.global_variability = global_variability(mdp, instance.data, index, a.optimal.V); });
     attempt(a, "open_loop_mix", [&] {
       a.open_loop_mix = open_loop_mix(mdp, instance.data, h);
       if (a.open_loop_mix.decomposable)

@@ -18,7 +18,7 @@ std::optional<Ends<S>> close_frontier(const Frontier<S>& frontier, const S& gh, 
   for (const auto& [x, ends] : frontier) {
     const S tail = gh * V[static_cast<std::size_t>(x)];
     merge_max_min(out, std::optional<Ends<S>>(
-                        Ends<S>{{ends.max.value + tail, ends.max.step}, {ends.min.value + tail, ends.min.step}}));
+                           Ends<S>{{ends.max.value + tail, ends.max.step}, {ends.min.value + tail, ends.min.step}}));
   }
   return out;
 }
@@ -167,17 +167,31 @@ LocalVariability<S> local_variability(const Mdp<S>& mdp, const DataDistribution<
   return out;
 }
 
+namespace {
 template <class S>
-GlobalVariability<S> global_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
-                                        const std::vector<S>& V, std::uint64_t max_chunks) {
-  check_chunk_limit(mdp, data, h, max_chunks);
+GlobalVariability<S> global_variability_over(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
+                                             const std::vector<int>& support, const std::vector<S>& V) {
   GlobalVariability<S> out;
-  for (int s : support_states(data)) {
+  for (int s : support) {
     detail::GlobalWalker<S> walker{mdp, data, V, s, h, power(mdp.gamma, h), out, {}};
     std::vector<int> chunk;
     walker.walk(walker.root(), chunk, S(1));
   }
   return out;
+}
+}  // namespace
+
+template <class S>
+GlobalVariability<S> global_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, const DataIndex<S>& index,
+                                        const std::vector<S>& V) {
+  return global_variability_over(mdp, data, index.h, index.support, V);
+}
+
+template <class S>
+GlobalVariability<S> global_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
+                                        const std::vector<S>& V, std::uint64_t max_chunks) {
+  check_chunk_limit(mdp, data, h, max_chunks);
+  return global_variability_over(mdp, data, h, support_states(data), V);
 }
 
 OLC_FOR_EACH_SCALAR(OLC_VARIABILITY_INSTANTIATIONS, )

@@ -397,13 +397,20 @@ LocalVariability<S> local_variability(const Mdp<S>& mdp, const DataDistribution<
 template <class S>
 GlobalVariability<S> global_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
                                         const std::vector<S>& V, std::uint64_t max_chunks = Limits{}.max_chunks);
+// The same for the D an index was built of (with a chunk part: its support
+// and chunk limit are already known).
+template <class S>
+GlobalVariability<S> global_variability(const Mdp<S>& mdp, const DataDistribution<S>& data, const DataIndex<S>& index,
+                                        const std::vector<S>& V);
 
 // Compiled once per scalar in properties/variability.cpp.
 #define OLC_VARIABILITY_INSTANTIATIONS(PREFIX, S)                                                                     \
   PREFIX template LocalVariability<S> local_variability<S>(const Mdp<S>& mdp, const DataDistribution<S>& data, int h, \
                                                            const std::vector<S>& V);                                  \
   PREFIX template GlobalVariability<S> global_variability<S>(                                                         \
-      const Mdp<S>& mdp, const DataDistribution<S>& data, int h, const std::vector<S>& V, std::uint64_t max_chunks);
+      const Mdp<S>& mdp, const DataDistribution<S>& data, int h, const std::vector<S>& V, std::uint64_t max_chunks);  \
+  PREFIX template GlobalVariability<S> global_variability<S>(const Mdp<S>& mdp, const DataDistribution<S>& data,      \
+                                                             const DataIndex<S>& index, const std::vector<S>& V);
 OLC_FOR_EACH_SCALAR(OLC_VARIABILITY_INSTANTIATIONS, extern)
 
 }  // namespace olc

@@ -103,29 +103,36 @@ ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataDistributi
   IndexParts parts;
   parts.closed = parts.data = parts.first_actions = parts.open_loop = false;
   parts.chunks = true;
-  return chunked_fixed_point(mdp, build_data_index(mdp, data, h, h, parts, max_chunks));
+  auto index = build_data_index(mdp, data, h, h, parts, max_chunks);
+  return chunked_fixed_point(mdp, index);
 }
 
 template <class S>
-ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataIndex<S>& index) {
+ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, DataIndex<S>& index) {
   const int h = index.h;
   ChunkedFixedPoint<S> out;
   SemiMdp<S> model;
   model.options.resize(static_cast<std::size_t>(mdp.num_states()));
   const S gh = power(mdp.gamma, h);
-  for (const auto& at : index.at) {
+  // The chunks move from the index into the model, and after the solve from
+  // the model into the entries: one copy of the options at any time.
+  for (auto& at : index.at) {
     const int s = at.state;
-    for (const auto& chunk : at.chunks) {
+    for (auto& chunk : at.chunks) {
       detail::require_inside(mdp, index.start, s, chunk.given.end, h, "Qhat+_ac");
-      Option<S> nominal{chunk.given.reward, gh, detail::as_list(chunk.given.end)};
-      model.options[static_cast<std::size_t>(s)].push_back(nominal);
-      out.chunks[s].push_back({chunk.actions, chunk.probability, S(0), std::move(nominal)});
+      model.options[static_cast<std::size_t>(s)].push_back(
+          Option<S>{std::move(chunk.given.reward), gh, std::move(chunk.given.end)});
+      out.chunks[s].push_back({std::move(chunk.actions), chunk.probability, S(0), {}});
     }
+    at.chunks = {};
   }
   auto solution = solve_semi_mdp(model, true);
   out.error_bound = solution.error_bound;
   const S tie = S(2) * solution.error_bound + improvement_tolerance<S>();
   for (auto& [s, entries] : out.chunks) {
+    auto& options = model.options[static_cast<std::size_t>(s)];
+    for (std::size_t i = 0; i < entries.size(); ++i) entries[i].nominal = std::move(options[i]);
+    options = {};
     S best = solution.value[static_cast<std::size_t>(s)];
     out.V[s] = best;
     const Option<S>* first_tie = nullptr;

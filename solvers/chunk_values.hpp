@@ -88,8 +88,9 @@ struct ChunkedFixedPoint {
 template <class S>
 ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataDistribution<S>& data, int h,
                                          std::uint64_t max_chunks = Limits{}.max_chunks);
+// Reads and releases the index's chunk lists (built with parts.chunks).
 template <class S>
-ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, const DataIndex<S>& index);
+ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, DataIndex<S>& index);
 
 // pi-bullet (thm:suboptdqc): the first action of every tied pi+_ac chunk.
 inline std::map<int, std::vector<int>> first_actions(const std::map<int, std::vector<std::vector<int>>>& chunks) {
@@ -142,7 +143,7 @@ NStepFixedPoint<S> nstep_fixed_point(const Mdp<S>& mdp, const DataIndex<S>& inde
                                                             S* error_bound);                                           \
   PREFIX template ExecutedValue<S> cloned_chunk_policy_value<S>(                                                       \
       const Mdp<S>& mdp, const DataIndex<S>& index, std::uint64_t max_nodes, const char* what, Completion completion); \
-  PREFIX template ChunkedFixedPoint<S> chunked_fixed_point<S>(const Mdp<S>& mdp, const DataIndex<S>& index);           \
+  PREFIX template ChunkedFixedPoint<S> chunked_fixed_point<S>(const Mdp<S>& mdp, DataIndex<S>& index);                 \
   PREFIX template NStepFixedPoint<S> nstep_fixed_point<S>(const Mdp<S>& mdp, const DataIndex<S>& index);               \
   PREFIX template ExecutedValue<S> cloned_chunk_policy_value<S>(const Mdp<S>& mdp, const DataDistribution<S>& data,    \
                                                                 int h, std::uint64_t max_nodes, const char* what,      \

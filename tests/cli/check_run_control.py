@@ -159,9 +159,9 @@ def check_big_component(olc_check, directory):
     return failures
 
 
-def chunky_instance(states=30, h=5, seed=5):
+def chunky_instance(states=60, h=5, seed=5):
     """4 actions, 3 random successors each, the data every action at every
-    state: 4^5 chunks from each of 30 states, about 50 MB in double."""
+    state: 4^5 chunks from each of 60 states, about 75 MB in double."""
     import random
     rng = random.Random(seed)
     names = [str(s) for s in range(states)]
