@@ -263,6 +263,7 @@ SegmentMarginals<S> open_loop_by_prefixes(const Mdp<S>& mdp, const Component<S>&
       state_sum[static_cast<std::size_t>(k)].add(static_cast<std::uint64_t>(y), std::move(value));
   };
   struct Level {
+    // In no particular order: the walk only sums over them.
     SparseDistribution<S> forward;  // alpha(x) = P(s_k = x, a_{0:k})
     SparseDistribution<S> blind;    // T(s_k | start, a_{0:k})
     // Per action a played next: the pre-step mass alpha(x) pi_k(a | x), by x.
@@ -298,12 +299,18 @@ SegmentMarginals<S> open_loop_by_prefixes(const Mdp<S>& mdp, const Component<S>&
       add_pair(k, y, a, mass * q);
     }
     Level child;
-    child.blind = detail::step_blind(mdp, top.blind, a, c, start, k);
+    // The walk only sums over its distributions again: they need no order.
+    {
+      auto& blind = scratch_accumulator<S>(kForwardSlot, num_states);
+      for (const auto& [y, q] : top.blind)
+        for (const auto& t : mdp.next(y, a)) blind.add(t.next, q * t.probability);
+      child.blind = blind.take_unsorted();
+    }
     for (const auto& [y, q] : child.blind) add_state(k + 1, y, mass * q);
     if (k + 1 == h) continue;
     for (const auto& [x, p] : pre)
       for (const auto& t : mdp.next(x, a)) step.add(t.next, p * t.probability);
-    child.forward = step.take();
+    child.forward = step.take_unsorted();
     open(child, k + 1);
     levels.push_back(std::move(child));  // `top` is invalid from here
   }

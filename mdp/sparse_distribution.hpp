@@ -73,6 +73,15 @@ class DenseAccumulator {
     clear();
     return out;
   }
+  // Ends the accumulation; the entries in the order first touched (for a
+  // walk that only sums over them again: no sort).
+  std::vector<std::pair<int, S>> take_unsorted() {
+    std::vector<std::pair<int, S>> out;
+    out.reserve(touched_.size());
+    for (int x : touched_) out.emplace_back(x, std::move(value_[static_cast<std::size_t>(x)]));
+    clear();
+    return out;
+  }
   // Ends the accumulation without reading it.
   void clear() {
     touched_.clear();

@@ -68,7 +68,7 @@ ChunkChoiceSolution<S> solve_chunk_choice(const Mdp<S>& mdp, int h, const std::v
   auto search = [&](int s, const std::vector<std::vector<S>>& U, S incumbent, bool any) {
     std::optional<std::vector<int>> found;
     struct Node {
-      std::map<int, S> law;
+      SparseDistribution<S> law;
       S reward, discount;
       std::vector<int> prefix;
     };
@@ -103,10 +103,12 @@ ChunkChoiceSolution<S> solve_chunk_choice(const Mdp<S>& mdp, int h, const std::v
         if (!executable) continue;
         Node child{{}, {}, node.discount * mdp.gamma, node.prefix};
         S reward(0);
+        auto& law = scratch_accumulator<S>(kForwardSlot, static_cast<std::size_t>(n));
         for (const auto& [x, p] : node.law) {
           if (mdp.reward(x, a) != S(0)) reward += p * mdp.reward(x, a);
-          for (const auto& t : mdp.next(x, a)) child.law[t.next] += p * t.probability;
+          for (const auto& t : mdp.next(x, a)) law.add(t.next, p * t.probability);
         }
+        child.law = law.take();
         child.reward = node.reward + node.discount * reward;
         child.prefix.push_back(a);
         stack.push_back(std::move(child));
