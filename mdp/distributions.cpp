@@ -371,7 +371,7 @@ SegmentMarginals<S> open_loop_by_pairs(const Mdp<S>& mdp, const Component<S>& c,
         for (const auto& [a, q] : detail::policy_at(mdp, c, b, k, x, start)) {
           S pq = p * q;
           if (pq == S(0)) continue;
-          if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);
+          if (!mdp.available(y, a)) detail::throw_blind_unavailable(mdp, c, start, k, y, a);  // played blind at y
           sa.add(y * A + a, pq);
           if (k + 1 == h) {  // the last step needs only the law of y: no pairs
             for (const auto& ty : mdp.next(y, a)) state_sum.add(ty.next, pq * ty.probability);
