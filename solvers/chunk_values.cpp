@@ -138,7 +138,6 @@ ChunkedFixedPoint<S> chunked_fixed_point(const Mdp<S>& mdp, DataIndex<S>& index)
     const Option<S>* first_tie = nullptr;
     for (auto& e : entries) {
       e.q = option_value(e.nominal, solution.value);
-      out.Q[s][e.actions] = e.q;
       if (abs_value(e.q - best) <= tie) {
         if (!first_tie)
           first_tie = &e.nominal;

@@ -72,8 +72,8 @@ struct ChunkEntry {
 
 template <class S>
 struct ChunkedFixedPoint {
-  std::map<int, std::vector<ChunkEntry<S>>> chunks;   // per start state, every supported chunk
-  std::map<int, std::map<std::vector<int>, S>> Q;     // Qhat+_ac
+  // Per start state, every supported chunk with its Qhat+_ac (ChunkEntry::q).
+  std::map<int, std::vector<ChunkEntry<S>>> chunks;
   std::map<int, std::vector<std::vector<int>>> best;  // pi+_ac: every tied argmax chunk
   std::map<int, S> V;                                 // Vhat+_ac
   S error_bound{0};
@@ -82,6 +82,16 @@ struct ChunkedFixedPoint {
   // Else `best` may hold near-ties too (a superset of the exact ties).
   bool ties_certain = true;
 };
+
+// Qhat+_ac(s, .) by chunk, built on demand from the entries (a map per chunk
+// for every state would cost more than the chunks' own actions).
+template <class S>
+std::map<std::vector<int>, S> qhat_by_chunk(const ChunkedFixedPoint<S>& fp, int s) {
+  std::map<std::vector<int>, S> out;
+  if (auto it = fp.chunks.find(s); it != fp.chunks.end())
+    for (const auto& e : it->second) out.emplace(e.actions, e.q);
+  return out;
+}
 
 // eq:acp: Qhat+_ac(s, c) = E_{P_D(.|s, c)}[R_{t:t+h} + gamma^h max_{c'} Qhat+_ac(s_{t+h}, c')]
 // over c in supp(P_D(a_{t:t+h} | s_t)).

@@ -116,10 +116,10 @@ TEST(LotteryErratum, RewardsOnArrowsReproduceTheProofsQhat) {
       auto fp = chunked_fixed_point(instance.mdp, instance.data, h);
       std::vector<int> zeros(h, 0), zero_one(h, 0), one_one(h, 0);
       zero_one[1] = 1, one_one[0] = one_one[1] = 1;
-      EXPECT_EQ(fp.Q.at(A).size(), 3u);
-      EXPECT_EQ(fp.Q.at(A).at(zeros), gamma / (1 - gamma));
-      EXPECT_EQ(fp.Q.at(A).at(zero_one), c_tilde * gamma / (1 - gamma));
-      EXPECT_EQ(fp.Q.at(A).at(one_one), c_tilde * gamma / (1 - gamma));
+      EXPECT_EQ(qhat_by_chunk(fp, A).size(), 3u);
+      EXPECT_EQ(qhat_by_chunk(fp, A).at(zeros), gamma / (1 - gamma));
+      EXPECT_EQ(qhat_by_chunk(fp, A).at(zero_one), c_tilde * gamma / (1 - gamma));
+      EXPECT_EQ(qhat_by_chunk(fp, A).at(one_one), c_tilde * gamma / (1 - gamma));
       EXPECT_EQ(fp.best.at(A), std::vector<std::vector<int>>{zeros});
     }
 }

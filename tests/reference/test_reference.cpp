@@ -232,7 +232,7 @@ void compare_instance(Comparison& c, Tally& tally, const Instance<Q>& instance, 
           for (const auto& [chunk, row] : rows)
             expected_probability[chunk] = row.probability, expected_q[chunk] = row.q;
           c.equal(probability, expected_probability, "P_D(chunk | s_t)" + at);
-          c.equal(fp.Q[s], expected_q, "Qhat+_ac" + at);
+          c.equal(qhat_by_chunk(fp, s), expected_q, "Qhat+_ac" + at);
           c.equal(fp.V[s], ref.vhat_plus_ac.at(s), "Vhat+_ac" + at);
           c.equal(sorted(fp.best[s]), ref.pi_plus_ac.at(s), "pi+_ac" + at);
           if (ref.pi_plus_ac.at(s).size() > 1) ++tally.ties;

@@ -396,7 +396,7 @@ TEST(Errata, LotteryChunkRewards) {
       zero_one[1] = 1, one_one[0] = one_one[1] = 1;
       ASSERT_EQ(fp.V.at(E), c_tilde / (1 - gamma));
       for (const auto& chunk : {zero_one, one_one}) {
-        const Rational reward = fp.Q.at(A).at(chunk) - power(gamma, h) * fp.V.at(E);
+        const Rational reward = qhat_by_chunk(fp, A).at(chunk) - power(gamma, h) * fp.V.at(E);
         // gamma c~ + ... + gamma^{h-1} c~: gamma c~ at h = 2 (E pays c~ after the chunk's second step).
         EXPECT_EQ(reward, c_tilde * (gamma - power(gamma, h)) / (1 - gamma));
         if (h == 2) {

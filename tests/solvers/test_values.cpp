@@ -43,7 +43,7 @@ TEST(ChunkValues, ChunkedFixedPointForkByHand) {
   auto instance = read_instance_string(test::fork_mdp(test::fork_components));
   auto fp = chunked_fixed_point(instance.mdp, instance.data, 2);
   EXPECT_EQ(fp.V.at(A), Rational(90, 19));
-  EXPECT_EQ(fp.Q.at(A).at({u, v}), gamma_fork * gamma_fork * Rational(90, 19));
+  EXPECT_EQ(qhat_by_chunk(fp, A).at({u, v}), gamma_fork * gamma_fork * Rational(90, 19));
   EXPECT_EQ(fp.best.at(A), (std::vector<std::vector<int>>{{u, u}, {v, u}}));
   auto v_plus = chunk_policy_value(instance.mdp, fp.best);
   EXPECT_TRUE(v_plus.exact_at(A));  // both tie-breaks earn the same
