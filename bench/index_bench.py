@@ -3,8 +3,8 @@
 
 Builds the baseline olc_check once from --baseline COMMIT (default 9dcd9fc,
 the commit before the index work): `git archive` of the commit into a cache
-directory (default /tmp/olc-bench-baseline-COMMIT; no worktree is left
-registered), then
+directory (default olc-bench-baseline-COMMIT in the temporary directory; no
+worktree is left registered), then
 
   cmake -S DIR -B DIR/build -G Ninja -DCMAKE_BUILD_TYPE=Release -DOLC_UNITY_BUILD=ON
         -DOLC_PYTHON=OFF -DBUILD_TESTING=OFF
@@ -253,7 +253,7 @@ def table(group, results, vstar_cpu):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--baseline", default="9dcd9fc", help="commit of the baseline (default 9dcd9fc)")
-    parser.add_argument("--baseline-dir", help="its source and build cache (default /tmp/olc-bench-baseline-COMMIT)")
+    parser.add_argument("--baseline-dir", help="its source and build cache (default olc-bench-baseline-COMMIT in the temporary directory)")
     parser.add_argument("--current", default=os.path.join(REPO, "build", "olc_check"),
                         help="the current olc_check (default: build/olc_check of this checkout)")
     parser.add_argument("--cases", help="comma-separated case names (default: all; --list shows them)")
@@ -281,7 +281,8 @@ def main():
         fail("--repeat must be >= 1 and --timeout-seconds > 0")
     if not os.access(args.current, os.X_OK):
         fail(f"no olc_check at {args.current} (build it, or pass --current)")
-    baseline = build_baseline(args.baseline, args.baseline_dir or f"/tmp/olc-bench-baseline-{args.baseline}")
+    cache = args.baseline_dir or os.path.join(tempfile.gettempdir(), f"olc-bench-baseline-{args.baseline}")
+    baseline = build_baseline(args.baseline, cache)
     binaries = {"baseline": baseline, "current": os.path.abspath(args.current)}
     for who, binary in binaries.items():
         version = subprocess.run([binary, "--version"], capture_output=True, text=True).stdout.strip()
