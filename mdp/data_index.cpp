@@ -23,13 +23,6 @@ S expected_return(const Mdp<S>& mdp, const SegmentMarginals<S>& m, int length) {
   return total;
 }
 
-template <class S>
-const IndexedStart<S>* DataIndex<S>::find(int s) const {
-  auto it = std::lower_bound(support.begin(), support.end(), s);
-  if (it == support.end() || *it != s) return nullptr;
-  return &at[static_cast<std::size_t>(it - support.begin())];
-}
-
 namespace {
 
 template <class S>

@@ -33,7 +33,10 @@ struct IndexedChunk {
   PartialReturn<S> given;
 };
 
-// The n-step segment given its first action (Qhat+_n, delta_n).
+// The n-step segment with its first action (Qhat+_n, delta_n). `given` holds
+// the joint with the event a_t = action, unnormalised (its reward and law sum
+// to P_D(a_t = action | s_t) times the conditional ones): the two users
+// divide by `probability` where their formulas do.
 template <class S>
 struct IndexedFirstAction {
   int action;
@@ -82,9 +85,6 @@ struct DataIndex {
   // The work measure W: prefix nodes of the open-loop walks, and the entries of
   // their data and blind distributions.
   std::uint64_t prefix_nodes = 0, entries = 0;
-
-  // The entry of start state s; nullptr outside the support.
-  const IndexedStart<S>* find(int s) const;
 };
 
 // sum_k gamma^k sum_{x,a} P(s_k = x, a_k = a) r(x, a), from segment marginals.
