@@ -6,6 +6,8 @@
 // factor 1 / (1 - d) is 10^3 to 10^7.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "mdp/random_instances.hpp"
 #include "solvers/algorithms.hpp"
 #include "solvers/optimal.hpp"
@@ -139,3 +141,51 @@ TEST(CertifiedError, PolicyIterationWhereValueIterationStopsShort) {
 }
 
 }  // namespace test_certified_error
+
+// Many options over few states (a small MDP's chunked fixed point): the
+// double solver starts with policy iteration, and its certified bound
+// contains the exact value of the very same model, for both senses.
+TEST(CertifiedError, PolicyIterationFirstWhereOptionsAreMany) {
+  int compared = 0, by_policy_iteration = 0;
+  for (const double gamma : {0.9, 0.999})
+    for (unsigned seed = 0; seed < 24; ++seed) {
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      const int states = 2 + static_cast<int>(seed % 4), options = 16 * states + static_cast<int>(seed % 7);
+      SemiMdp<double> model;
+      model.options.resize(static_cast<std::size_t>(states));
+      for (auto& list : model.options)
+        for (int o = 0; o < options; ++o) {
+          Option<double> option{unit(rng), gamma * gamma, {}};
+          double total = 0;
+          for (int t = 0; t < states; ++t) {
+            const double w = unit(rng);
+            option.next.push_back({t, w});
+            total += w;
+          }
+          for (auto& [t, p] : option.next) p /= total;  // a law that sums to 1 within rounding
+          list.push_back(option);
+        }
+      SemiMdp<Rational> exact;
+      for (const auto& list : model.options) {
+        exact.options.emplace_back();
+        for (const auto& o : list) {
+          Option<Rational> e{exact_rational(o.reward), exact_rational(o.discount), {}};
+          for (const auto& [t, p] : o.next) e.next.push_back({t, exact_rational(p)});
+          exact.options.back().push_back(e);
+        }
+      }
+      for (const bool maximize : {true, false}) {
+        const auto solution = solve_semi_mdp(model, maximize);
+        if (solution.method.find("policy iteration in double (many options") != std::string::npos)
+          ++by_policy_iteration;
+        const auto reference = solve_semi_mdp(exact, maximize);
+        for (std::size_t s = 0; s < model.options.size(); ++s, ++compared)
+          EXPECT_LE(abs_value(exact_rational(solution.value[s]) - reference.value[s]),
+                    exact_rational(solution.error_bound))
+              << "gamma " << gamma << " seed " << seed << " state " << s << " maximize " << maximize;
+      }
+    }
+  EXPECT_EQ(by_policy_iteration, 96);  // every solve took the path under test
+  EXPECT_GE(compared, 300);
+}
